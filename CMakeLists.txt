@@ -1,0 +1,146 @@
+# cohbench — verification test-bench for moderately cohesive particle flows.
+# Targets (see docs/build.md):
+#   cohbench_lib   static library libcohbench.a (everything in src/ except src/cli)
+#   cohbench_cases object library: every verification/<ID>/case.cpp (self-registering)
+#   cohbench       the CLI executable (output name "cohbench")
+#   cohbench_unit  GoogleTest unit tests (tests/*.cpp)
+#   bench_<name>   one per benchmarks/<name>.cpp (Google Benchmark), label "benchmark"
+cmake_minimum_required(VERSION 3.25)
+project(cohbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(COHBENCH_WERROR "Treat warnings as errors" OFF)
+option(COHBENCH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(COHBENCH_BENCHMARKS "Build the benchmarks" ON)
+option(COHBENCH_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
+option(COHBENCH_OPENMP "Use OpenMP in the DEM engine" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(COHBENCH_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(COHBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies (Debian 12 packages; ./cohbench installs them) ----------
+macro(cohbench_require pkg hint)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "cohbench: ${pkg} not found. Install it with: apt-get install ${hint}  (or run ./cohbench, which does)")
+  endif()
+endmacro()
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+cohbench_require(Eigen3 libeigen3-dev)
+find_package(GSL QUIET)
+cohbench_require(GSL libgsl-dev)
+find_package(Boost 1.74 QUIET COMPONENTS program_options)
+cohbench_require(Boost "libboost-dev libboost-program-options-dev")
+find_package(nlohmann_json 3.11 QUIET)
+cohbench_require(nlohmann_json nlohmann-json3-dev)
+find_package(toml11 QUIET)
+cohbench_require(toml11 libtoml11-dev)
+if(COHBENCH_OPENMP)
+  find_package(OpenMP QUIET)
+endif()
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE COHBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT COHBENCH_GIT_COMMIT)
+  set(COHBENCH_GIT_COMMIT "unknown")
+endif()
+
+# ---- fuzz-only build (clang + libFuzzer) ----------------------------------
+if(COHBENCH_FUZZ)
+  file(GLOB FUZZ_LIB_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/scene/*.cpp)
+  add_executable(fuzz_scene fuzz/fuzz_scene.cpp ${FUZZ_LIB_SOURCES})
+  target_include_directories(fuzz_scene PRIVATE src)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_compile_definitions(fuzz_scene PRIVATE COHBENCH_GIT_COMMIT="${COHBENCH_GIT_COMMIT}")
+  target_link_libraries(fuzz_scene PRIVATE nlohmann_json::nlohmann_json toml11::toml11)
+  return()
+endif()
+
+# ---- the library ----------------------------------------------------------
+file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(cohbench_lib STATIC ${LIB_SOURCES})
+set_target_properties(cohbench_lib PROPERTIES OUTPUT_NAME cohbench)
+target_include_directories(cohbench_lib PUBLIC src)
+target_compile_definitions(cohbench_lib PUBLIC
+  COHBENCH_GIT_COMMIT="${COHBENCH_GIT_COMMIT}"
+  COHBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(cohbench_lib PUBLIC Eigen3::Eigen GSL::gsl Boost::headers
+                      nlohmann_json::nlohmann_json toml11::toml11)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(cohbench_lib PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(cohbench_lib PUBLIC COHBENCH_HAVE_OPENMP=1)
+endif()
+
+# ---- verification cases (self-registering, linked as objects) -------------
+file(GLOB CASE_SOURCES CONFIGURE_DEPENDS verification/*/*.cpp)
+add_library(cohbench_cases OBJECT ${CASE_SOURCES})
+target_link_libraries(cohbench_cases PUBLIC cohbench_lib)
+
+# ---- the CLI --------------------------------------------------------------
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(cohbench_cli ${CLI_SOURCES} $<TARGET_OBJECTS:cohbench_cases>)
+set_target_properties(cohbench_cli PROPERTIES OUTPUT_NAME cohbench)
+target_link_libraries(cohbench_cli PRIVATE cohbench_lib Boost::program_options)
+
+# ---- tests ----------------------------------------------------------------
+enable_testing()
+find_package(GTest QUIET)
+cohbench_require(GTest libgtest-dev)
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(cohbench_unit ${TEST_SOURCES})
+target_link_libraries(cohbench_unit PRIVATE cohbench_lib GTest::gtest_main)
+target_compile_definitions(cohbench_unit PRIVATE COHBENCH_CLI_PATH="$<TARGET_FILE:cohbench_cli>")
+add_dependencies(cohbench_unit cohbench_cli)
+include(GoogleTest)
+gtest_discover_tests(cohbench_unit PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Every verification case is also a CTest test (label "verification"), run at --quick depth
+# through the same runner as `cohbench verify`.  A case folder may hold a file LABELS with extra
+# labels (e.g. "long").
+file(GLOB CASE_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/verification/V-*)
+foreach(dir ${CASE_DIRS})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/case.cpp)
+    get_filename_component(dirname ${dir} NAME)
+    string(REGEX MATCH "^V-[A-Z]+-[0-9]+" case_id ${dirname})
+    set(labels verification)
+    if(EXISTS ${dir}/LABELS)
+      file(STRINGS ${dir}/LABELS extra)
+      list(APPEND labels ${extra})
+    endif()
+    add_test(NAME ${case_id}
+             COMMAND cohbench_cli verify --quick --no-plots --filter "^${case_id}$"
+                     --out ${CMAKE_BINARY_DIR}/ctest-verify/${case_id})
+    set_tests_properties(${case_id} PROPERTIES LABELS "${labels}")
+  endif()
+endforeach()
+
+# CLI contract tests: exit codes and JSON keys (label "cli")
+file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS tests/cli/*.sh)
+foreach(script ${CLI_TEST_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:cohbench_cli> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli_${name} PROPERTIES LABELS cli)
+endforeach()
+
+# ---- benchmarks -----------------------------------------------------------
+if(COHBENCH_BENCHMARKS)
+  find_package(benchmark QUIET)
+  cohbench_require(benchmark libbenchmark-dev)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS benchmarks/*.cpp)
+  foreach(src ${BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(bench_${name} ${src})
+    target_link_libraries(bench_${name} PRIVATE cohbench_lib benchmark::benchmark)
+  endforeach()
+endif()

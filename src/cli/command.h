@@ -1,0 +1,138 @@
+// cohbench CLI — subcommand registry and shared option handling.
+//
+// The CLI is the only code that prints. Each subcommand lives in src/cli/cmd_<name>.cpp and
+// registers itself with COHBENCH_COMMAND; `eval` models register with COHBENCH_EVAL_MODEL
+// (src/cli/eval_<model>.cpp). Exit codes: 0 success, 1 a verification/comparison failed,
+// 2 bad input (UsageError or InvalidParameter), 3 a numerical or I/O failure.
+#pragma once
+#include <boost/program_options.hpp>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "scene/scene.h"
+
+namespace cohbench::cli {
+
+namespace po = boost::program_options;
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRuntime = 3;
+
+/// Bad command line (unknown option, missing value): exit 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using Args = std::vector<std::string>;
+
+struct Command {
+  std::string name;
+  std::string summary;
+  std::function<int(const Args&)> run;  ///< args exclude the program and command name
+};
+bool register_command(Command c);
+const std::vector<Command>& commands();
+
+/// Options every command may offer. Which ones a command offers is chosen with the flags below.
+struct CommonFlags {
+  bool json = false;
+  bool quick = false;
+  std::string out;
+  std::uint64_t seed = kDefaultSeed;
+  std::string scene_file;
+  std::vector<std::string> sets;
+  bool help = false;
+};
+enum CommonOption : unsigned {
+  kOptJson = 1u, kOptOut = 2u, kOptSeed = 4u, kOptQuick = 8u, kOptScene = 16u,
+  kOptAll = 31u,
+};
+
+/// Builds and parses a command's options. `usage` is the synopsis line ("cohbench eval capillary
+/// --D METRES [options]"), `description` a paragraph for --help.
+class OptionParser {
+ public:
+  OptionParser(std::string usage, std::string description, CommonFlags& flags, unsigned common);
+  po::options_description& options() { return specific_; }
+  /// Adds a positional argument name (repeatable = -1 max count).
+  void positional(const std::string& name, int max_count);
+  /// Parses; throws UsageError on unknown options. Returns false if --help was given (help printed).
+  bool parse(const Args& args, po::variables_map& vm);
+  std::string help() const;
+
+ private:
+  std::string usage_, description_;
+  CommonFlags& flags_;
+  po::options_description specific_{"Options"};
+  po::options_description common_{"Common options"};
+  po::positional_options_description pos_;
+};
+
+/// The scene for a command: --scene file (if any) over the embedded default, then --set.
+scene::Scene load_scene(const CommonFlags& flags, const std::string& default_scene);
+
+/// Prints one JSON object on stdout (indent 2).
+void print_json(const Json& j);
+/// Human output of a flat JSON object: "key = value" lines (nested values printed compactly).
+void print_human(const Json& j);
+/// print_json or print_human depending on flags.json.
+void emit(const Json& j, const CommonFlags& flags);
+
+/// A progress sink drawing "label  45%  ETA 1m20s" on stderr when stderr is a terminal and
+/// --json is off; silent otherwise.
+class TtyProgress : public ProgressSink {
+ public:
+  explicit TtyProgress(bool enabled);
+  ~TtyProgress() override;
+  void update(double fraction, std::string_view label) override;
+  void finish();
+  bool enabled() const { return enabled_; }
+
+ private:
+  bool enabled_;
+  double start_;
+  double last_draw_ = -1;
+  bool drawn_ = false;
+};
+/// True when stderr is a terminal and !json.
+bool progress_wanted(const CommonFlags& flags);
+
+/// Closest candidate by edit distance (for "did you mean"); "" if none is close.
+std::string closest(const std::string& word, const std::vector<std::string>& candidates);
+
+// ---- eval models -----------------------------------------------------------
+struct EvalModel {
+  std::string name;
+  std::string summary;
+  std::function<int(const Args&)> run;  ///< args after "eval NAME"
+};
+bool register_eval_model(EvalModel m);
+const std::vector<EvalModel>& eval_models();
+
+}  // namespace cohbench::cli
+
+#define COHBENCH_CLI_CAT2(a, b) a##b
+#define COHBENCH_CLI_CAT(a, b) COHBENCH_CLI_CAT2(a, b)
+/// COHBENCH_COMMAND(verify, "verify", "run the verification suite") { ... return code; }  (args: `args`)
+#define COHBENCH_COMMAND(SYMBOL, NAME, SUMMARY)                                                       \
+  static int COHBENCH_CLI_CAT(cmd_, SYMBOL)(const ::cohbench::cli::Args& args);                       \
+  [[maybe_unused]] static const bool COHBENCH_CLI_CAT(cmd_registered_, SYMBOL) =                      \
+      ::cohbench::cli::register_command({NAME, SUMMARY, &COHBENCH_CLI_CAT(cmd_, SYMBOL)});             \
+  static int COHBENCH_CLI_CAT(cmd_, SYMBOL)(const ::cohbench::cli::Args& args)
+/// COHBENCH_EVAL_MODEL(capillary, "capillary", "capillary bridge force, Eqs. 2-7") { ... }  (args: `args`)
+#define COHBENCH_EVAL_MODEL(SYMBOL, NAME, SUMMARY)                                                    \
+  static int COHBENCH_CLI_CAT(eval_, SYMBOL)(const ::cohbench::cli::Args& args);                      \
+  [[maybe_unused]] static const bool COHBENCH_CLI_CAT(eval_registered_, SYMBOL) =                     \
+      ::cohbench::cli::register_eval_model({NAME, SUMMARY, &COHBENCH_CLI_CAT(eval_, SYMBOL)});         \
+  static int COHBENCH_CLI_CAT(eval_, SYMBOL)(const ::cohbench::cli::Args& args)

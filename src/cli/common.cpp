@@ -1,0 +1,166 @@
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli/command.h"
+
+namespace cohbench::cli {
+namespace {
+std::vector<Command>& command_storage() {
+  static std::vector<Command> c;
+  return c;
+}
+std::vector<EvalModel>& eval_storage() {
+  static std::vector<EvalModel> m;
+  return m;
+}
+double now_seconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+bool register_command(Command c) {
+  command_storage().push_back(std::move(c));
+  std::sort(command_storage().begin(), command_storage().end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
+  return true;
+}
+const std::vector<Command>& commands() { return command_storage(); }
+
+bool register_eval_model(EvalModel m) {
+  eval_storage().push_back(std::move(m));
+  std::sort(eval_storage().begin(), eval_storage().end(),
+            [](const EvalModel& a, const EvalModel& b) { return a.name < b.name; });
+  return true;
+}
+const std::vector<EvalModel>& eval_models() { return eval_storage(); }
+
+OptionParser::OptionParser(std::string usage, std::string description, CommonFlags& flags, unsigned common)
+    : usage_(std::move(usage)), description_(std::move(description)), flags_(flags) {
+  auto add = common_.add_options();
+  add("help,h", po::bool_switch(&flags_.help), "print this help and exit");
+  if (common & kOptJson) add("json", po::bool_switch(&flags_.json), "print one machine-readable JSON object on stdout");
+  if (common & kOptOut) add("out", po::value<std::string>(&flags_.out)->value_name("DIR"), "directory for output files");
+  if (common & kOptSeed)
+    add("seed", po::value<std::uint64_t>(&flags_.seed)->value_name("S"), "random seed (64-bit unsigned integer)");
+  if (common & kOptQuick) add("quick", po::bool_switch(&flags_.quick), "reduced, fast variant (CI)");
+  if (common & kOptScene) {
+    add("scene", po::value<std::string>(&flags_.scene_file)->value_name("FILE.toml"),
+        "load a scene file (TOML) over the embedded defaults");
+    add("set", po::value<std::vector<std::string>>(&flags_.sets)->composing()->value_name("KEY=VALUE"),
+        "override one scene key (repeatable); `cohbench scene show NAME` lists the keys");
+  }
+}
+
+void OptionParser::positional(const std::string& name, int max_count) { pos_.add(name.c_str(), max_count); }
+
+bool OptionParser::parse(const Args& args, po::variables_map& vm) {
+  po::options_description all;
+  all.add(specific_).add(common_);
+  try {
+    const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+    po::store(po::command_line_parser(args).options(all).positional(pos_).style(style).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw UsageError(std::string(e.what()) + " (see `" + usage_.substr(0, usage_.find(" [")) + " --help`)");
+  }
+  if (flags_.help) {
+    std::cout << help();
+    return false;
+  }
+  return true;
+}
+
+std::string OptionParser::help() const {
+  std::ostringstream os;
+  os << "Usage: " << usage_ << "\n\n" << description_ << "\n\n";
+  if (!specific_.options().empty()) os << specific_ << "\n";
+  os << common_ << "\nExit codes: 0 success, 1 a check failed, 2 bad input, 3 numerical or I/O failure.\n";
+  return os.str();
+}
+
+scene::Scene load_scene(const CommonFlags& flags, const std::string& default_scene) {
+  return scene::load_scene(default_scene, flags.scene_file, flags.sets);
+}
+
+void print_json(const Json& j) { std::cout << j.dump(2) << std::endl; }
+
+void print_human(const Json& j) {
+  if (!j.is_object()) {
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::size_t w = 0;
+  for (auto it = j.begin(); it != j.end(); ++it) w = std::max(w, it.key().size());
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    std::cout << it.key() << std::string(w - it.key().size(), ' ') << " = ";
+    if (it->is_string()) std::cout << it->get<std::string>();
+    else std::cout << it->dump();
+    std::cout << "\n";
+  }
+}
+
+void emit(const Json& j, const CommonFlags& flags) {
+  if (flags.json) print_json(j);
+  else print_human(j);
+}
+
+bool progress_wanted(const CommonFlags& flags) { return !flags.json && ::isatty(STDERR_FILENO) == 1; }
+
+TtyProgress::TtyProgress(bool enabled) : enabled_(enabled), start_(now_seconds()) {}
+TtyProgress::~TtyProgress() { finish(); }
+
+void TtyProgress::update(double fraction, std::string_view label) {
+  if (!enabled_) return;
+  const double t = now_seconds();
+  if (t - last_draw_ < 0.2 && fraction < 1.0) return;
+  last_draw_ = t;
+  const double elapsed = t - start_;
+  fraction = std::clamp(fraction, 0.0, 1.0);
+  std::string eta = "--";
+  if (fraction > 1e-3) {
+    const double rem = elapsed * (1.0 - fraction) / fraction;
+    const int m = static_cast<int>(rem / 60), s = static_cast<int>(std::fmod(rem, 60.0));
+    eta = (m > 0 ? std::to_string(m) + "m" : "") + std::to_string(s) + "s";
+  }
+  std::fprintf(stderr, "\r\033[K%.*s  %5.1f%%  ETA %s", static_cast<int>(std::min<std::size_t>(label.size(), 50)),
+               label.data(), 100.0 * fraction, eta.c_str());
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void TtyProgress::finish() {
+  if (enabled_ && drawn_) {
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+}
+
+std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    std::vector<std::size_t> prev(c.size() + 1), cur(c.size() + 1);
+    for (std::size_t j = 0; j <= c.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= word.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (word[i - 1] == c[j - 1] ? 0 : 1)});
+      std::swap(prev, cur);
+    }
+    if (prev[c.size()] < best_d) {
+      best_d = prev[c.size()];
+      best = c;
+    }
+  }
+  return best_d <= std::max<std::size_t>(2, word.size() / 3) ? best : "";
+}
+
+}  // namespace cohbench::cli

@@ -1,0 +1,36 @@
+// Scene keys: DEM engine and oscillating-shear protocol (Sec. 2.1.1-2.1.2, Table 1). Owned by src/dem.
+#include "scene/scene.h"
+#include "core/error.h"
+
+namespace cohbench::scene {
+
+void declare_dem_keys(Schema& s) {
+  const std::vector<std::string> shear = {kShearScene};
+  s.choice("dem.integrator", "semi-implicit-euler", {"semi-implicit-euler", "velocity-verlet"},
+           "time integrator (Sec. 2.1.2: 'Euler' read as semi-implicit Euler, see docs/errata.md)", shear);
+  s.real("dem.steps_per_contact_time", 50.0, "-", Range::at_least(1.0),
+         "dt = t_c / this, t_c the Hertz contact time at dem.reference_impact_speed", shear);
+  s.real("dem.reference_impact_speed", 1.0, "m/s", Range::positive(),
+         "impact speed at which the Hertz contact time fixing dt is evaluated", shear);
+  s.boolean("dem.allow_underresolved_dt", false,
+            "accept dt > t_c/10 (refused by default: a contact would not be resolved)", shear);
+  s.integer("dem.particles", 471, Range::at_least(2), "N, number of particles (Table 1)", shear);
+  s.real("dem.box_length_over_diameter", 13.51, "-", Range::positive(), "L/d, cubic box side over d_1 (Table 1)", shear);
+  s.real("shear.solids_fraction", 0.1, "-", Range::open(0.0, 0.64), "eps_s, solid volume fraction (Table 1)", shear);
+  s.real_list("shear.rates", {75.0, 200.0}, "1/s", Range::non_negative(), 1, 1000,
+              "shear-rate steps of one oscillation, gamma_dot (Sec. 2.1.1: 75 and 200 1/s)", shear);
+  s.real_list("shear.durations", {1.0, 1.0}, "s", Range::positive(), 1, 1000,
+              "duration of each step in shear.rates (Sec. 2.1.1: 1 s intervals)", shear);
+  s.integer("shear.oscillations", 5, Range::at_least(1), "number of oscillations per replicate (Sec. 2.1.3)", shear);
+  s.integer("shear.replicates", 10, Range::at_least(1), "replicates in the paper's ensemble (Sec. 2.1.3)", shear);
+  s.add_check([](const Scene& sc) {
+    if (!sc.has("shear.rates")) return;
+    const auto& r = sc.reals("shear.rates");
+    const auto& d = sc.reals("shear.durations");
+    if (r.size() != d.size())
+      throw InvalidParameter("scene keys shear.rates (" + std::to_string(r.size()) + " steps) and shear.durations (" +
+                             std::to_string(d.size()) + " steps): must have the same length");
+  });
+}
+
+}  // namespace cohbench::scene

@@ -1,0 +1,76 @@
+#include "core/table.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+using namespace cohbench;
+
+namespace {
+Table sample() {
+  Table t;
+  t.add_column("x_m", "m", 1e-6, 1e-12);
+  t.add_column("label", "-");
+  t.add_text_row({"1.5", "a"});
+  t.add_text_row({"0", "b"});
+  t.stamp_provenance("test");
+  return t;
+}
+}  // namespace
+
+TEST(Table, RoundTripKeepsProvenanceAndTolerances) {
+  const Table t = sample();
+  const Table back = Table::parse(t.to_csv(), "mem");
+  EXPECT_EQ(back.meta_value("generator"), "test");
+  ASSERT_EQ(back.columns.size(), 2u);
+  EXPECT_DOUBLE_EQ(back.columns[0].rel_tol, 1e-6);
+  EXPECT_DOUBLE_EQ(back.columns[0].abs_tol, 1e-12);
+  EXPECT_EQ(back.columns[0].unit, "m");
+  EXPECT_EQ(back.rows, t.rows);
+}
+
+TEST(Table, CompareUsesRelativeToleranceWithAbsoluteFloor) {
+  const Table ref = sample();
+  Table cand = ref;
+  EXPECT_TRUE(compare_tables(cand, ref).passed());
+  cand.rows[0][0] = "1.5000014";  // rel 9.3e-7 < 1e-6
+  cand.rows[1][0] = "5e-13";      // below the absolute floor
+  EXPECT_TRUE(compare_tables(cand, ref).passed());
+  cand.rows[0][0] = "1.50001";
+  const auto r = compare_tables(cand, ref);
+  EXPECT_FALSE(r.passed());
+  ASSERT_EQ(r.excesses.size(), 1u);
+  EXPECT_EQ(r.excesses[0].row, 0u);
+  cand = ref;
+  cand.rows[1][1] = "c";
+  EXPECT_FALSE(compare_tables(cand, ref).passed());
+  cand = ref;
+  cand.rows.pop_back();
+  EXPECT_FALSE(compare_tables(cand, ref).passed());
+}
+
+TEST(Table, ParseErrorsNameTheLine) {
+  try {
+    Table::parse("a,b\n1,2\n3\n", "f.csv");
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("f.csv:3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Table::parse("# column: z | unit=m\na,b\n", "g.csv"), InvalidParameter);
+}
+
+TEST(AtomicFile, WritesCompleteFileAndLeavesNoTemporaries) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "cohbench_atomic_test";
+  fs::remove_all(dir);
+  write_file_atomic(dir / "a.txt", "hello");
+  write_file_atomic(dir / "a.txt", "world");
+  EXPECT_EQ(read_file(dir / "a.txt"), "world");
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  EXPECT_EQ(n, 1);
+  fs::remove_all(dir);
+}
