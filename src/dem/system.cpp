@@ -1,0 +1,871 @@
+// cohbench dem — the DEM engine (see system.h for the model card).
+#include "dem/system.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+#include "core/constants.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "core/validate.h"
+#include "cohesion/capillary_bridge.h"
+#include "dem/pair_law.h"
+#include "scene/scene.h"
+
+#ifdef COHBENCH_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace cohbench::dem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Wraps a coordinate into [0, L). Handles values a few boxes away (restart input).
+inline double wrap_coord(double v, double l) {
+  if (v >= 0.0 && v < l) return v;
+  double w = v - l * std::floor(v / l);
+  if (w >= l) w -= l;  // floor rounding at the top end
+  if (w < 0.0) w = 0.0;
+  return w;
+}
+
+/// Minimum image of d = r_i - r_j in a Lees-Edwards box; shift_y = +1 when j's image is the
+/// box above (relative velocity gains -gamma_dot L in x), -1 below, 0 otherwise.
+inline void le_minimum_image(double& dx, double& dy, double& dz, double l, double half_l, double offset,
+                             int& shift_y) {
+  shift_y = 0;
+  if (dy > half_l) {
+    dy -= l;
+    dx -= offset;
+    shift_y = 1;
+  } else if (dy < -half_l) {
+    dy += l;
+    dx += offset;
+    shift_y = -1;
+  }
+  dx -= l * std::round(dx / l);
+  dz -= l * std::round(dz / l);
+}
+
+}  // namespace
+
+const char* integrator_name(Integrator i) {
+  return i == Integrator::SemiImplicitEuler ? "semi-implicit-euler" : "velocity-verlet";
+}
+
+void validate(const DemConfig& c) {
+  require_in_range("DemConfig.box_length_m", c.box_length_m, Range::positive(), "m");
+  require_in_range("DemConfig.dt_s", c.dt_s, Range::positive(), "s");
+  require(!c.protocol.empty(), "DemConfig.protocol", "[]", "must hold at least one (rate, duration) step");
+  for (std::size_t k = 0; k < c.protocol.size(); ++k) {
+    require_in_range("DemConfig.protocol[" + std::to_string(k) + "].rate_1_s", c.protocol[k].rate_1_s,
+                     Range::non_negative(), "1/s");
+    require_in_range("DemConfig.protocol[" + std::to_string(k) + "].duration_s", c.protocol[k].duration_s,
+                     Range::positive(), "s");
+  }
+  require_in_range("DemConfig.youngs_modulus_pa", c.youngs_modulus_pa, Range::positive(), "Pa");
+  require_in_range("DemConfig.poisson_ratio", c.poisson_ratio, Range::closed_open(0.0, 0.5), "-");
+  require_in_range("DemConfig.restitution", c.restitution, Range::open_closed(0.0, 1.0), "-");
+  if (c.cohesion) {
+    require(static_cast<bool>(c.cohesion_force_n), "DemConfig.cohesion_force_n", "empty",
+            "must be set when cohesion is on");
+    require_in_range("DemConfig.min_separation_m", c.min_separation_m, Range::positive(), "m");
+    require_in_range("DemConfig.rupture_distance_m", c.rupture_distance_m,
+                     Range::open(c.min_separation_m, Range::inf), "m");
+    require_in_range("DemConfig.cohesion_table_points", c.cohesion_table_points, Range::at_least(2), "-");
+  }
+  require_in_range("DemConfig.threads", c.threads, Range::at_least(0), "-");
+}
+
+std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
+                                    double box_length_m, double offset_m, int& shift_y) {
+  double dx = ri[0] - rj[0], dy = ri[1] - rj[1], dz = ri[2] - rj[2];
+  le_minimum_image(dx, dy, dz, box_length_m, 0.5 * box_length_m, offset_m, shift_y);
+  return {dx, dy, dz};
+}
+
+std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
+                                    double box_length_m, double offset_m) {
+  int s = 0;
+  return minimum_image(ri, rj, box_length_m, offset_m, s);
+}
+
+double hertz_contact_time(double radius_m, double mass_kg, double youngs_modulus_pa, double poisson_ratio,
+                          double impact_speed_m_s) {
+  require_in_range("radius_m", radius_m, Range::positive(), "m");
+  require_in_range("mass_kg", mass_kg, Range::positive(), "kg");
+  require_in_range("impact_speed_m_s", impact_speed_m_s, Range::positive(), "m/s");
+  const contact::Body b{radius_m, mass_kg, youngs_modulus_pa, poisson_ratio};
+  const contact::HertzPair p = contact::make_hertz_pair(b, b, 1.0, contact::DampingForce::Clipped);
+  return contact::hertz_contact_time(p, impact_speed_m_s);
+}
+
+// ---------------------------------------------------------------------------------------------
+// construction
+
+DemSystem::DemSystem(const DemConfig& cfg, std::vector<Particle> particles) : cfg_(cfg) {
+  validate(cfg_);
+  require(particles.size() >= 1, "particles", "0", "at least one particle");
+  const std::size_t n = particles.size();
+  id_.resize(n);
+  radius_.resize(n);
+  mass_.resize(n);
+  inv_mass_.resize(n);
+  x_.resize(n), y_.resize(n), z_.resize(n);
+  vx_.resize(n), vy_.resize(n), vz_.resize(n);
+  const double l = cfg_.box_length_m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = particles[i];
+    const std::string who = "particle[" + std::to_string(i) + "] (id " + std::to_string(p.id) + ")";
+    require_in_range(who + ".radius_m", p.radius_m, Range::positive(), "m");
+    require_in_range(who + ".mass_kg", p.mass_kg, Range::positive(), "kg");
+    for (int k = 0; k < 3; ++k) {
+      require(std::isfinite(p.position_m[k]), who + ".position_m", format_number(p.position_m[k]), "finite");
+      require(std::isfinite(p.velocity_m_s[k]), who + ".velocity_m_s", format_number(p.velocity_m_s[k]), "finite");
+    }
+    id_[i] = p.id;
+    radius_[i] = p.radius_m;
+    mass_[i] = p.mass_kg;
+    inv_mass_[i] = 1.0 / p.mass_kg;
+    x_[i] = p.position_m[0];
+    y_[i] = p.position_m[1];
+    z_[i] = p.position_m[2];
+    vx_[i] = p.velocity_m_s[0];
+    vy_[i] = p.velocity_m_s[1];
+    vz_[i] = p.velocity_m_s[2];
+  }
+  // Wrap into the primary box with the LE rule (offset 0 at t = 0: plain wrap in y).
+  for (std::size_t i = 0; i < n; ++i) {
+    x_[i] = wrap_coord(x_[i], l);
+    y_[i] = wrap_coord(y_[i], l);
+    z_[i] = wrap_coord(z_[i], l);
+  }
+  init_derived();
+  build_neighbours();
+  compute_forces();
+  // The first pass establishes contacts present at t = 0: they are not collisions.
+  onsets_total_ = 0;
+}
+
+DemSystem::~DemSystem() = default;
+
+void DemSystem::init_derived() {
+  const std::size_t n = x_.size();
+  fx_.assign(n, 0.0), fy_.assign(n, 0.0), fz_.assign(n, 0.0);
+  path_.assign(n, 0.0);
+  onsets_.assign(n, 0);
+  max_radius_ = *std::max_element(radius_.begin(), radius_.end());
+  {
+    const contact::Body b0{radius_[0], mass_[0], cfg_.youngs_modulus_pa, cfg_.poisson_ratio};
+    pair_ = contact::make_hertz_pair(b0, b0, cfg_.restitution, cfg_.damping_force);
+    e_eff_ = pair_.e_eff;
+    // c = c_unit sqrt(m_eff) R_eff^{1/4} (Table 2, corrected): the prefactor at unit m_eff, R_eff.
+    c_unit_ = contact::damping_prefactor(e_eff_, 1.0, 1.0, cfg_.restitution);
+    uniform_ = true;
+    for (std::size_t i = 1; i < radius_.size(); ++i)
+      uniform_ = uniform_ && radius_[i] == radius_[0] && mass_[i] == mass_[0];
+  }
+  coh_range_ = cfg_.cohesion ? cfg_.rupture_distance_m : 0.0;
+  bond_distance_ = coh_range_;
+  coh_table_.clear();
+  if (cfg_.cohesion) {
+    const int np = cfg_.cohesion_table_points;
+    coh_d0_ = cfg_.min_separation_m;
+    const double h = (cfg_.rupture_distance_m - coh_d0_) / (np - 1);
+    coh_inv_h_ = 1.0 / h;
+    coh_table_.resize(static_cast<std::size_t>(np) + 1);
+    for (int k = 0; k < np; ++k) {
+      const double d = (k == np - 1) ? cfg_.rupture_distance_m : coh_d0_ + k * h;
+      const double f = cfg_.cohesion_force_n(d);
+      if (!std::isfinite(f) || f < 0.0)
+        throw InvalidParameter("DemConfig.cohesion_force_n(" + format_number(d) + " m) = " + format_number(f) +
+                               ": must be finite and >= 0 (attractive magnitude)");
+      coh_table_[k] = f;
+    }
+    coh_table_[np] = 0.0;  // guard cell for interpolation at D_rupture
+  }
+  skin_ = cfg_.skin_m > 0.0 ? cfg_.skin_m : 0.2 * 2.0 * max_radius_;
+  list_cutoff_ = 2.0 * max_radius_ + coh_range_ + skin_;
+  const double l = cfg_.box_length_m;
+  if (!(list_cutoff_ < 0.5 * l))
+    throw InvalidParameter("DemConfig.box_length_m = " + format_number(l) +
+                           ": must exceed twice the neighbour cutoff 2 R_max + D_rupture + skin = " +
+                           format_number(list_cutoff_) + " m");
+  ncell_ = std::max(1, static_cast<int>(std::floor(l / list_cutoff_)));
+}
+
+int DemSystem::threads() const {
+#ifdef COHBENCH_HAVE_OPENMP
+  return cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+// ---------------------------------------------------------------------------------------------
+// neighbour search: cell list (cells >= list cutoff) feeding a full Verlet list sorted by j.
+//
+// Lees-Edwards: a cell row at the top (bottom) of the box borders the bottom (top) row of the
+// image box, which is displaced by +offset (-offset) in x; there the x cells searched are those
+// overlapping [x_cell - offset - cutoff, x_cell + width - offset + cutoff] (up to four cells).
+// Every candidate is accepted on its minimum-image distance with the current offset.
+
+void DemSystem::build_neighbours() {
+  const auto t0 = Clock::now();
+  const int n = size();
+  const double l = cfg_.box_length_m, half_l = 0.5 * l;
+  const int nc = ncell_;
+  const double cs = l / nc;
+  cell_head_.assign(static_cast<std::size_t>(nc) * nc * nc, -1);
+  cell_next_.assign(n, -1);
+  auto cidx = [nc](int a, int b, int c) { return (static_cast<std::size_t>(a) * nc + b) * nc + c; };
+  auto cell_of = [cs, nc](double v) { return std::min(nc - 1, std::max(0, static_cast<int>(v / cs))); };
+  // Insert in reverse so that each cell's chain is in increasing particle index.
+  for (int i = n - 1; i >= 0; --i) {
+    const std::size_t c = cidx(cell_of(x_[i]), cell_of(y_[i]), cell_of(z_[i]));
+    cell_next_[i] = cell_head_[c];
+    cell_head_[c] = i;
+  }
+  // Keep the previous contact flags to carry them over (collision-onset detection).
+  old_start_.swap(nbr_start_);
+  old_j_.swap(nbr_j_);
+  old_contact_.swap(nbr_contact_);
+  const bool have_old = old_start_.size() == static_cast<std::size_t>(n) + 1;
+
+  const double rc2 = list_cutoff_ * list_cutoff_;
+  const double off = offset_;
+  // Candidate x-cell list of a row, deduplicated (small boxes have fewer than 3-5 cells).
+  auto for_candidates = [&](int i, auto&& visit) {
+    const int cx = cell_of(x_[i]), cy = cell_of(y_[i]), cz = cell_of(z_[i]);
+    int zc[3], nz = 0;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int c = ((cz + dz) % nc + nc) % nc;
+      bool dup = false;
+      for (int k = 0; k < nz; ++k) dup = dup || zc[k] == c;
+      if (!dup) zc[nz++] = c;
+    }
+    int yc[3], ys[3], ny = 0;
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int raw = cy + dy;
+      const int c = (raw % nc + nc) % nc;
+      const int shift = raw >= nc ? 1 : (raw < 0 ? -1 : 0);
+      bool dup = false;
+      for (int k = 0; k < ny; ++k) dup = dup || (yc[k] == c);
+      if (!dup) {
+        yc[ny] = c;
+        ys[ny] = shift;
+        ++ny;
+      }
+    }
+    for (int a = 0; a < ny; ++a) {
+      int xcells[8], nx = 0;
+      auto add_x = [&](int c) {
+        c = ((c % nc) + nc) % nc;
+        for (int k = 0; k < nx; ++k)
+          if (xcells[k] == c) return;
+        xcells[nx++] = c;
+      };
+      // A row is "across" the sheared face when it was reached through y wrap, or when nc < 3
+      // makes the same row both neighbour and image: search it with the offset too.
+      const bool across = ys[a] != 0 || nc < 3;
+      if (!across || nc <= 4) {
+        if (nc <= 4) {
+          for (int c = 0; c < nc; ++c) add_x(c);
+        } else {
+          for (int dx = -1; dx <= 1; ++dx) add_x(cx + dx);
+        }
+      } else {
+        // image row displaced by shift*offset: particle i at x sees j's image at x_j + shift*off,
+        // so j's own x lies in [x_i - shift*off - cut, x_i - shift*off + cut].
+        const double xc = x_[i] - ys[a] * off;
+        const int lo = static_cast<int>(std::floor((xc - list_cutoff_) / cs));
+        const int hi = static_cast<int>(std::floor((xc + list_cutoff_) / cs));
+        for (int c = lo; c <= hi; ++c) add_x(c);
+      }
+      for (int b = 0; b < nx; ++b)
+        for (int k = 0; k < nz; ++k)
+          for (int j = cell_head_[cidx(xcells[b], yc[a], zc[k])]; j >= 0; j = cell_next_[j]) visit(j);
+    }
+  };
+  auto accept = [&](int i, int j) {
+    if (j == i) return false;
+    double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
+    int s = 0;
+    le_minimum_image(dx, dy, dz, l, half_l, off, s);
+    return dx * dx + dy * dy + dz * dz < rc2;
+  };
+
+  nbr_start_.assign(static_cast<std::size_t>(n) + 1, 0);
+  const int nt = threads();
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    int count = 0;
+    for_candidates(i, [&](int j) { count += accept(i, j) ? 1 : 0; });
+    nbr_start_[i + 1] = count;
+  }
+  for (int i = 0; i < n; ++i) nbr_start_[i + 1] += nbr_start_[i];
+  nbr_j_.resize(static_cast<std::size_t>(nbr_start_[n]));
+  nbr_contact_.assign(nbr_j_.size(), 0);
+  nbr_bond_.assign(nbr_j_.size(), 0);
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    int k = nbr_start_[i];
+    for_candidates(i, [&](int j) {
+      if (accept(i, j)) nbr_j_[k++] = j;
+    });
+    std::sort(nbr_j_.begin() + nbr_start_[i], nbr_j_.begin() + nbr_start_[i + 1]);
+    if (have_old) {  // carry the contact flags over (a pair in contact is always in both lists)
+      int o = old_start_[i];
+      const int oe = old_start_[i + 1];
+      for (int e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+        while (o < oe && old_j_[o] < nbr_j_[e]) ++o;
+        if (o < oe && old_j_[o] == nbr_j_[e]) nbr_contact_[e] = old_contact_[o];
+      }
+    }
+  }
+  std::fill(path_.begin(), path_.end(), 0.0);
+  strain_since_build_ = 0.0;
+  ++cost_.list_builds;
+  cost_.neighbours_s += seconds_since(t0);
+}
+
+bool DemSystem::needs_rebuild() const {
+  // A pair outside the list (|r| > r_list) at the build can come within the interaction range
+  // r_cut only if, over the time it spent inside r_list, its separation shrank by r_list - r_cut.
+  // With v = c + gamma_dot (y - L/2) x_hat, d|r_ij|/dt >= -|c_i - c_j| - |gamma_dot| |y_ij|, and
+  // |y_ij| <= r_list while inside r_list, so the shrink is at most p_i + p_j + Gamma r_list, with
+  // p the peculiar path length since the build and Gamma = integral |gamma_dot| dt. The images
+  // across the sheared faces follow the same bound (their offset moves exactly with the
+  // streaming), so the LE offset needs no separate term. Rebuild when
+  //   p_max1 + p_max2 + Gamma r_list >= skin  (with a 1% margin for the O(dt) step error).
+  double m1 = 0.0, m2 = 0.0;
+  for (double p : path_) {
+    if (p > m1) {
+      m2 = m1;
+      m1 = p;
+    } else if (p > m2) {
+      m2 = p;
+    }
+  }
+  return (m1 + m2 + strain_since_build_ * list_cutoff_) * kRebuildSafety >= skin_;
+}
+
+// ---------------------------------------------------------------------------------------------
+// forces: per particle over its full list (fixed order => identical for any thread count)
+
+void DemSystem::compute_forces() {
+  const auto t0 = Clock::now();
+  const int n = size();
+  const double l = cfg_.box_length_m, half_l = 0.5 * l;
+  const double off = offset_;
+  const double gl = rate_at(time_) * l;  // velocity jump across the sheared faces [m/s]
+  const bool coh = cfg_.cohesion;
+  const double coh_range = coh_range_, bond_d = bond_distance_;
+  const bool uniform = uniform_;
+  const contact::HertzPair pair0 = pair_;
+  const double d0 = coh_d0_, inv_h = coh_inv_h_;
+  const double* table = coh_table_.data();
+  const int table_last = static_cast<int>(coh_table_.size()) - 2;
+  const int nt = threads();
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+    std::uint32_t onsets = 0;
+    const double xi = x_[i], yi = y_[i], zi = z_[i];
+    const double vxi = vx_[i], vyi = vy_[i], vzi = vz_[i];
+    const double ri = radius_[i], mi = mass_[i];
+    for (int e = nbr_start_[i], ee = nbr_start_[i + 1]; e < ee; ++e) {
+      const int j = nbr_j_[e];
+      double dx = xi - x_[j], dy = yi - y_[j], dz = zi - z_[j];
+      int s = 0;
+      le_minimum_image(dx, dy, dz, l, half_l, off, s);
+      const double rsum = ri + radius_[j];
+      const double reach = rsum + coh_range;
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= reach * reach) {
+        nbr_contact_[e] = 0;
+        nbr_bond_[e] = 0;
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      const double inv = 1.0 / dist;
+      const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+      const double gap = dist - rsum;  // D [m], < 0 in contact
+      double fn = 0.0;                 // normal force on i along +n_ij [N], > 0 repulsive
+      const std::uint8_t was = nbr_contact_[e];
+      if (gap < 0.0) {
+        const double delta = -gap;
+        // relative velocity of i with respect to j's image: v_i - v_j - shift gamma_dot L x_hat
+        const double rvx = vxi - vx_[j] - s * gl, rvy = vyi - vy_[j], rvz = vzi - vz_[j];
+        const double vn = -(rvx * nx + rvy * ny + rvz * nz);  // d delta/dt, > 0 on approach
+        fn = uniform ? pair0.normal_force(delta, vn) : pair_for(mi, mass_[j], ri, radius_[j]).normal_force(delta, vn);
+        nbr_contact_[e] = 1;
+        if (!was && j > i) ++onsets;
+      } else {
+        nbr_contact_[e] = 0;
+      }
+      if (coh) {  // Eqs. (2)-(7) via the tabulated surrogate; Eq. (3) below D_min
+        double fc;
+        if (gap <= d0) {
+          fc = table[0];
+        } else {
+          const double u = (gap - d0) * inv_h;
+          int k = static_cast<int>(u);
+          if (k > table_last) k = table_last;
+          const double w = u - k;
+          fc = table[k] + w * (table[k + 1] - table[k]);
+        }
+        fn -= fc;  // attractive
+      }
+      nbr_bond_[e] = gap < bond_d || gap < 0.0 ? 1 : 0;
+      fxi += fn * nx;
+      fyi += fn * ny;
+      fzi += fn * nz;
+    }
+    fx_[i] = fxi;
+    fy_[i] = fyi;
+    fz_[i] = fzi;
+    onsets_[i] = onsets;
+  }
+  for (int i = 0; i < n; ++i) onsets_total_ += onsets_[i];
+  bonded_valid_ = false;
+  cost_.forces_s += seconds_since(t0);
+  check_forces();
+}
+
+void DemSystem::check_forces() const {
+  const int n = size();
+  bool ok = true;
+  for (int i = 0; i < n; ++i) ok = ok && std::isfinite(fx_[i] + fy_[i] + fz_[i]);
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "DEM: non-finite contact/cohesion force at t = " << format_number(time_) << " s (step " << step_
+      << ") on particle ids";
+  int shown = 0;
+  for (int i = 0; i < n && shown < 8; ++i)
+    if (!std::isfinite(fx_[i] + fy_[i] + fz_[i])) {
+      msg << ' ' << id_[i] << " (F = " << format_number(fx_[i]) << ", " << format_number(fy_[i]) << ", "
+          << format_number(fz_[i]) << " N)";
+      ++shown;
+    }
+  throw NumericalFailure(msg.str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// integration
+
+void DemSystem::kick(double h) {
+  const int n = size();
+  const int nt = threads();
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    const double a = h * inv_mass_[i];
+    vx_[i] += a * fx_[i];
+    vy_[i] += a * fy_[i];
+    vz_[i] += a * fz_[i];
+  }
+}
+
+void DemSystem::drift(double h) {
+  const int n = size();
+  const double rate = rate_at(time_);
+  const double half_l = 0.5 * cfg_.box_length_m;
+  const int nt = threads();
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    // peculiar path length since the list build (rebuild criterion)
+    const double cx = vx_[i] - rate * (y_[i] - half_l);
+    path_[i] += h * std::sqrt(cx * cx + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+    x_[i] += h * vx_[i];
+    y_[i] += h * vy_[i];
+    z_[i] += h * vz_[i];
+  }
+  strain_since_build_ += std::abs(rate) * h;
+  offset_ += rate * h * 1.0;  // d offset/dt = gamma_dot
+  const double l = cfg_.box_length_m;
+  if (offset_ >= l || offset_ < 0.0) offset_ = wrap_coord(offset_, l);
+}
+
+void DemSystem::wrap() {
+  const int n = size();
+  const double l = cfg_.box_length_m;
+  const double gl = rate_at(time_) * l;
+  const double off = offset_;
+  const int nt = threads();
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (int i = 0; i < n; ++i) {
+    // Lees-Edwards crossing of the sheared faces: position shift by the offset, velocity remap.
+    if (y_[i] >= l) {
+      y_[i] -= l;
+      x_[i] -= off;
+      vx_[i] -= gl;
+    } else if (y_[i] < 0.0) {
+      y_[i] += l;
+      x_[i] += off;
+      vx_[i] += gl;
+    }
+    if (!(y_[i] >= 0.0 && y_[i] < l)) y_[i] = wrap_coord(y_[i], l);
+    if (!(x_[i] >= 0.0 && x_[i] < l)) x_[i] = wrap_coord(x_[i], l);
+    if (!(z_[i] >= 0.0 && z_[i] < l)) z_[i] = wrap_coord(z_[i], l);
+  }
+}
+
+void DemSystem::step() {
+  const double h = cfg_.dt_s;
+  auto t0 = Clock::now();
+  if (cfg_.integrator == Integrator::SemiImplicitEuler) {
+    kick(h);  // v_{n+1} = v_n + F(x_n, v_n)/m dt
+  } else {
+    kick(0.5 * h);  // v_{n+1/2}
+  }
+  drift(h);  // x_{n+1} = x_n + v dt; offset += gamma_dot dt
+  wrap();    // with the rate of the step just taken
+  time_ += h;
+  ++step_;
+  cost_.integration_s += seconds_since(t0);
+  if (needs_rebuild()) build_neighbours();
+  compute_forces();  // F(x_{n+1}, v): v_{n+1} (Euler) or v_{n+1/2} (Verlet, as LAMMPS)
+  if (cfg_.integrator == Integrator::VelocityVerlet) {
+    t0 = Clock::now();
+    kick(0.5 * h);
+    cost_.integration_s += seconds_since(t0);
+  }
+}
+
+void DemSystem::run(std::int64_t n, ProgressSink* progress) {
+  const std::int64_t every = std::max<std::int64_t>(1, n / 100);
+  for (std::int64_t k = 0; k < n; ++k) {
+    step();
+    if (progress != nullptr && (k + 1) % every == 0)
+      report_progress(progress, static_cast<double>(k + 1) / static_cast<double>(n), "dem");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// protocol
+
+double DemSystem::rate_at(double t_s) const {
+  const auto& p = cfg_.protocol;
+  if (p.size() == 1) return p[0].rate_1_s;
+  double cycle = 0.0;
+  for (const auto& s : p) cycle += s.duration_s;
+  double tau = t_s - cycle * std::floor(t_s / cycle);
+  for (const auto& s : p) {
+    if (tau < s.duration_s) return s.rate_1_s;
+    tau -= s.duration_s;
+  }
+  return p.back().rate_1_s;
+}
+
+int DemSystem::protocol_step() const {
+  const auto& p = cfg_.protocol;
+  double cycle = 0.0;
+  for (const auto& s : p) cycle += s.duration_s;
+  double tau = time_ - cycle * std::floor(time_ / cycle);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (tau < p[k].duration_s) return static_cast<int>(k);
+    tau -= p[k].duration_s;
+  }
+  return static_cast<int>(p.size()) - 1;
+}
+
+std::int64_t DemSystem::protocol_cycle() const {
+  double cycle = 0.0;
+  for (const auto& s : cfg_.protocol) cycle += s.duration_s;
+  return static_cast<std::int64_t>(std::floor(time_ / cycle));
+}
+
+// ---------------------------------------------------------------------------------------------
+// read-only observables
+
+std::array<double, 3> DemSystem::displacement(int i, int j) const {
+  return minimum_image(position(i), position(j), cfg_.box_length_m, offset_);
+}
+
+const std::vector<std::pair<int, int>>& DemSystem::bonded_pairs() const {
+  if (!bonded_valid_) {
+    bonded_.clear();
+    for (int i = 0; i < size(); ++i)
+      for (int e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+        if (nbr_bond_[e] && nbr_j_[e] > i) bonded_.emplace_back(i, nbr_j_[e]);
+    bonded_valid_ = true;
+  }
+  return bonded_;
+}
+
+std::vector<std::pair<int, int>> DemSystem::contact_pairs() const {
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < size(); ++i)
+    for (int e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+      if (nbr_contact_[e] && nbr_j_[e] > i) out.emplace_back(i, nbr_j_[e]);
+  return out;
+}
+
+double DemSystem::kinetic_energy() const {
+  double k = 0.0;
+  for (int i = 0; i < size(); ++i) k += 0.5 * mass_[i] * (vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+  return k;
+}
+
+double DemSystem::peculiar_kinetic_energy() const {
+  double k = 0.0;
+  for (int i = 0; i < size(); ++i) {
+    const double cx = vx_[i] - streaming(y_[i]);
+    k += 0.5 * mass_[i] * (cx * cx + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+  }
+  return k;
+}
+
+double DemSystem::elastic_energy() const {
+  double u = 0.0;
+  for (int i = 0; i < size(); ++i)
+    for (int e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      const int j = nbr_j_[e];
+      if (j <= i) continue;
+      const auto d = displacement(i, j);
+      const double rsum = radius_[i] + radius_[j];
+      const double delta = rsum - std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (delta > 0.0) u += pair_for(mass_[i], mass_[j], radius_[i], radius_[j]).elastic_energy(delta);
+    }
+  return u;
+}
+
+std::array<double, 3> DemSystem::momentum() const {
+  std::array<double, 3> p{0.0, 0.0, 0.0};
+  for (int i = 0; i < size(); ++i) {
+    p[0] += mass_[i] * vx_[i];
+    p[1] += mass_[i] * vy_[i];
+    p[2] += mass_[i] * vz_[i];
+  }
+  return p;
+}
+
+void DemSystem::brute_force_forces(std::vector<double>& fx, std::vector<double>& fy, std::vector<double>& fz) const {
+  // Direct sum over every particle and every periodic image (k_x, k_y, k_z in {-1, 0, 1}) of the
+  // LE lattice: image of j at r_j + (k_x L + k_y offset, k_y L, k_z L) moving with
+  // v_j + k_y gamma_dot L x_hat. No minimum-image convention, no lists.
+  const int n = size();
+  const double l = cfg_.box_length_m;
+  const double gl = rate_at(time_) * l;
+  fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      for (int ky = -1; ky <= 1; ++ky)
+        for (int kx = -2; kx <= 2; ++kx)
+          for (int kz = -1; kz <= 1; ++kz) {
+            const double jx = x_[j] + kx * l + ky * offset_, jy = y_[j] + ky * l, jz = z_[j] + kz * l;
+            const double dx = x_[i] - jx, dy = y_[i] - jy, dz = z_[i] - jz;
+            const double rsum = radius_[i] + radius_[j];
+            const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+            const double gap = dist - rsum;
+            if (gap >= coh_range_) continue;
+            const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
+            double fn = 0.0;
+            if (gap < 0.0) {
+              const double rvx = vx_[i] - (vx_[j] + ky * gl), rvy = vy_[i] - vy_[j], rvz = vz_[i] - vz_[j];
+              const double vn = -(rvx * nx + rvy * ny + rvz * nz);
+              fn = pair_for(mass_[i], mass_[j], radius_[i], radius_[j]).normal_force(-gap, vn);
+            }
+            if (cfg_.cohesion) fn -= cfg_.cohesion_force_n(std::max(gap, cfg_.min_separation_m));
+            fx[i] += fn * nx;
+            fy[i] += fn * ny;
+            fz[i] += fn * nz;
+          }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// checkpoint / restart
+
+DemState DemSystem::state() const {
+  DemState s;
+  s.id = id_;
+  s.radius_m = radius_;
+  s.mass_kg = mass_;
+  s.x = x_, s.y = y_, s.z = z_;
+  s.vx = vx_, s.vy = vy_, s.vz = vz_;
+  s.offset_m = offset_;
+  s.time_s = time_;
+  s.step = step_;
+  s.contact_onsets = onsets_total_;
+  s.contacts = contact_pairs();
+  return s;
+}
+
+void DemSystem::set_state(const DemState& s) {
+  const std::size_t n = x_.size();
+  auto same = [n](std::size_t m) { return m == n; };
+  require(same(s.id.size()) && same(s.x.size()) && same(s.y.size()) && same(s.z.size()) && same(s.vx.size()) &&
+              same(s.vy.size()) && same(s.vz.size()) && same(s.radius_m.size()) && same(s.mass_kg.size()),
+          "DemState", "sizes", "must match the system's particle count " + std::to_string(n));
+  require(s.id == id_, "DemState.id", "(list)", "must equal the system's particle ids in order");
+  require(s.radius_m == radius_ && s.mass_kg == mass_, "DemState.radius_m/mass_kg", "(list)",
+          "must equal the system's radii and masses");
+  x_ = s.x, y_ = s.y, z_ = s.z;
+  vx_ = s.vx, vy_ = s.vy, vz_ = s.vz;
+  offset_ = s.offset_m;
+  time_ = s.time_s;
+  step_ = s.step;
+  // Fresh list (the uninterrupted run may hold a different, equally valid list: forces are
+  // identical because every pair within range is in both). Contact flags come from the state.
+  nbr_start_.clear();
+  build_neighbours();
+  for (const auto& [i, j] : s.contacts) {
+    require(i >= 0 && j >= 0 && static_cast<std::size_t>(i) < n && static_cast<std::size_t>(j) < n,
+            "DemState.contacts", std::to_string(i) + "," + std::to_string(j), "indices within the particle count");
+    for (int a : {i, j}) {
+      const int b = a == i ? j : i;
+      for (int e = nbr_start_[a]; e < nbr_start_[a + 1]; ++e)
+        if (nbr_j_[e] == b) nbr_contact_[e] = 1;
+    }
+  }
+  compute_forces();
+  onsets_total_ = s.contact_onsets;
+}
+
+// ---------------------------------------------------------------------------------------------
+// initial state and scene
+
+std::vector<Particle> random_particles(const DemConfig& cfg, const InitialState& init, std::uint64_t seed) {
+  require_in_range("InitialState.particles", init.particles, Range::at_least(1), "-");
+  require_in_range("InitialState.diameter_m", init.diameter_m, Range::positive(), "m");
+  require_in_range("InitialState.density_kg_m3", init.density_kg_m3, Range::positive(), "kg/m^3");
+  require_in_range("InitialState.min_gap_m", init.min_gap_m, Range::non_negative(), "m");
+  const double l = cfg.box_length_m;
+  const double d = init.diameter_m, sep = d + init.min_gap_m;
+  const int n = init.particles;
+  const double phi = n * constants::kPi / 6.0 * d * d * d / (l * l * l);
+  // Random sequential addition jams near 0.38; refuse clearly well before.
+  require_in_range("solids fraction N pi d^3 / (6 L^3)", phi, Range::open(0.0, 0.35), "-");
+  Rng pos_rng = make_rng(seed, 0x504f53ULL);  // "POS"
+  Rng vel_rng = make_rng(seed, 0x56454cULL);  // "VEL"
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const int nc = std::max(1, static_cast<int>(std::floor(l / sep)));
+  const double cs = l / nc;
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(nc) * nc * nc);
+  auto cell_of = [cs, nc](double v) { return std::min(nc - 1, std::max(0, static_cast<int>(v / cs))); };
+  std::vector<Particle> out;
+  out.reserve(n);
+  const std::int64_t max_tries = 2000LL * n + 100000;
+  std::int64_t tries = 0;
+  while (static_cast<int>(out.size()) < n) {
+    if (++tries > max_tries)
+      throw InvalidParameter("random placement: could not place " + std::to_string(n) + " non-overlapping spheres (d = " +
+                             format_number(d) + " m) in a box of side " + format_number(l) +
+                             " m after " + std::to_string(max_tries) + " tries; lower dem.particles or the solids fraction");
+    const std::array<double, 3> r{u01(pos_rng) * l, u01(pos_rng) * l, u01(pos_rng) * l};
+    const int cx = cell_of(r[0]), cy = cell_of(r[1]), cz = cell_of(r[2]);
+    bool ok = true;
+    for (int a = -1; a <= 1 && ok; ++a)
+      for (int b = -1; b <= 1 && ok; ++b)
+        for (int c = -1; c <= 1 && ok; ++c) {
+          const auto& cell = cells[(static_cast<std::size_t>((cx + a + nc) % nc) * nc + (cy + b + nc) % nc) * nc +
+                                   (cz + c + nc) % nc];
+          for (int k : cell) {
+            const auto dd = minimum_image(r, out[k].position_m, l, 0.0);
+            if (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2] < sep * sep) {
+              ok = false;
+              break;
+            }
+          }
+        }
+    if (!ok) continue;
+    Particle p;
+    p.id = static_cast<std::int64_t>(out.size());
+    p.radius_m = 0.5 * d;
+    p.mass_kg = init.density_kg_m3 * constants::kPi / 6.0 * d * d * d;
+    p.position_m = r;
+    cells[(static_cast<std::size_t>(cx) * nc + cy) * nc + cz].push_back(static_cast<int>(out.size()));
+    out.push_back(p);
+  }
+  const double rate0 = cfg.protocol.empty() ? 0.0 : cfg.protocol.front().rate_1_s;
+  const double sd = init.random_velocity_m_s >= 0.0 ? init.random_velocity_m_s
+                                                    : (rate0 > 0.0 ? kInitialRandomFraction * rate0 * d
+                                                                   : kInitialRandomSpeedAtRest);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (auto& p : out) {
+    p.velocity_m_s = {streaming_velocity(p.position_m[1], rate0, l) + sd * gauss(vel_rng), sd * gauss(vel_rng),
+                      sd * gauss(vel_rng)};
+  }
+  return out;
+}
+
+namespace {
+/// Cohesion from the scene: F_coh(D) of Eqs. (2)-(7) and the rupture distance D_r.
+void attach_cohesion(DemConfig& c, const scene::Scene& s) {
+  const auto bridge = std::make_shared<const cohesion::CapillaryBridge>(cohesion::capillary_params(s));
+  c.min_separation_m = bridge->min_separation();
+  c.rupture_distance_m = bridge->rupture_distance();
+  if (!bridge->cohesive()) {  // e.g. the particle-radius reading: no bridge above D_min
+    c.cohesion = false;
+    return;
+  }
+  c.cohesion_force_n = [bridge](double gap_m) { return bridge->force(gap_m); };  // Eqs. (2), (3)
+}
+}  // namespace
+
+InitialState initial_state(const scene::Scene& s) {
+  InitialState init;
+  init.particles = static_cast<int>(s.integer("dem.particles"));
+  init.diameter_m = s.real("particle.diameter");
+  init.density_kg_m3 = s.real("particle.density");
+  return init;
+}
+
+DemConfig dem_config(const scene::Scene& s) {
+  DemConfig c;
+  const double d = s.real("particle.diameter");
+  const double rho = s.real("particle.density");
+  const double n = static_cast<double>(s.integer("dem.particles"));
+  const double eps = s.real("shear.solids_fraction");
+  // L from N and eps_s (Table 1: N = 471, eps_s = 0.1 => L/d = 13.51); dem.box_length_over_diameter
+  // is the printed value, checked for consistency by V-INF-001.
+  c.box_length_m = d * std::cbrt(n * constants::kPi / (6.0 * eps));
+  const auto& rates = s.reals("shear.rates");
+  const auto& durs = s.reals("shear.durations");
+  c.protocol.clear();
+  for (std::size_t k = 0; k < rates.size(); ++k) c.protocol.push_back({rates[k], durs[k]});
+  c.integrator = s.choice("dem.integrator") == "velocity-verlet" ? Integrator::VelocityVerlet
+                                                                 : Integrator::SemiImplicitEuler;
+  c.youngs_modulus_pa = s.real("particle.youngs_modulus");
+  c.poisson_ratio = s.real("particle.poisson_ratio");
+  c.restitution = s.real("particle.restitution");
+  c.damping_force = s.choice("contact.damping_force") == "tensile" ? DampingForce::Tensile : DampingForce::Clipped;
+  const double mass = rho * constants::kPi / 6.0 * d * d * d;
+  const double v_ref = s.real("dem.reference_impact_speed");
+  const double tc = hertz_contact_time(0.5 * d, mass, c.youngs_modulus_pa, c.poisson_ratio, v_ref);
+  const double spc = s.real("dem.steps_per_contact_time");
+  c.dt_s = tc / spc;
+  if (spc < kMinStepsPerContact && !s.boolean("dem.allow_underresolved_dt"))
+    throw InvalidParameter("dem.steps_per_contact_time = " + format_number(spc) + ": dt = t_c/" + format_number(spc) +
+                           " = " + format_number(c.dt_s) + " s cannot resolve a Hertz contact (t_c = " +
+                           format_number(tc) + " s at dem.reference_impact_speed = " + format_number(v_ref) +
+                           " m/s); must be >= " + format_number(kMinStepsPerContact) +
+                           " (set dem.allow_underresolved_dt=true to override)");
+  c.cohesion = s.boolean("cohesion.enabled");
+  if (c.cohesion) attach_cohesion(c, s);
+  return c;
+}
+
+DemSystem DemSystem::from_scene(const scene::Scene& s, std::uint64_t seed) {
+  const DemConfig cfg = dem_config(s);
+  return DemSystem(cfg, random_particles(cfg, initial_state(s), seed));
+}
+
+}  // namespace cohbench::dem
