@@ -116,6 +116,52 @@ std::string trim(std::string_view s) {
   return std::string(s.substr(b, e - b));
 }
 
+/// TOML documents must be valid UTF-8 without control characters other than tab, LF and CR
+/// (TOML 1.0, "Spec"). Checked before parsing: besides giving a clear message with the line, this
+/// keeps malformed bytes away from toml11 3.7, whose literal-string parser reads past the end of
+/// its buffer on invalid UTF-8 (found by fuzz/fuzz_scene.cpp).
+void require_toml_text(std::string_view text, std::string_view origin) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    auto bad = [&](const char* what) {
+      throw InvalidParameter("scene file " + std::string(origin) + ":" + std::to_string(line) + ": byte " +
+                             std::to_string(i + 1) + " is " + what + " (a TOML file must be UTF-8 text)");
+    };
+    if (c == '\n') ++line;
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) bad("a control character");
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    std::uint32_t cp = 0;
+    if ((c & 0xE0) == 0xC0) { len = 2; cp = c & 0x1F; }
+    else if ((c & 0xF0) == 0xE0) { len = 3; cp = c & 0x0F; }
+    else if ((c & 0xF8) == 0xF0) { len = 4; cp = c & 0x07; }
+    else bad("not valid UTF-8");
+    if (i + len > text.size()) bad("a truncated UTF-8 sequence");
+    for (std::size_t k = 1; k < len; ++k) {
+      const auto cc = static_cast<unsigned char>(text[i + k]);
+      if ((cc & 0xC0) != 0x80) bad("not valid UTF-8");
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    const std::uint32_t min_cp = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+    if (cp < min_cp || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) bad("not valid UTF-8");
+    i += len;
+  }
+}
+
+toml::value parse_toml_document(std::string_view text, std::string_view origin) {
+  require_toml_text(text, origin);
+  try {
+    std::istringstream in{std::string(text)};
+    return toml::parse(in, std::string(origin));
+  } catch (const std::exception& e) {
+    throw InvalidParameter("scene file " + std::string(origin) + ": malformed TOML: " + std::string(e.what()));
+  }
+}
+
 }  // namespace
 
 Value parse_value(const KeySpec& s, std::string_view raw, std::string_view origin) {
@@ -260,13 +306,7 @@ void Scene::set_from_assignment(std::string_view assignment) {
 }
 
 void Scene::apply_toml(std::string_view text, std::string_view origin) {
-  toml::value doc;
-  try {
-    std::istringstream in{std::string(text)};
-    doc = toml::parse(in, std::string(origin));
-  } catch (const std::exception& e) {
-    throw InvalidParameter("scene file " + std::string(origin) + ": malformed TOML: " + std::string(e.what()));
-  }
+  const toml::value doc = parse_toml_document(text, origin);
   auto where = [&](const toml::value& v) {
     return std::string(origin) + ":" + std::to_string(v.location().line());
   };
@@ -350,20 +390,13 @@ Scene load_scene(std::string_view default_name, const std::filesystem::path& fil
   if (!file.empty()) {
     text = read_file(file);
     // Peek at a top-level `scene = "..."` to choose the base scene.
-    try {
-      std::istringstream in{text};
-      const toml::value doc = toml::parse(in, file.string());
-      if (doc.is_table() && doc.contains("scene")) {
-        const auto& s = doc.at("scene");
-        if (!s.is_string())
-          throw InvalidParameter("scene file " + file.string() + ":" + std::to_string(s.location().line()) +
-                                 ": scene must be a string naming an embedded scene");
-        base = s.as_string().str;
-      }
-    } catch (const InvalidParameter&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw InvalidParameter("scene file " + file.string() + ": malformed TOML: " + std::string(e.what()));
+    const toml::value doc = parse_toml_document(text, file.string());
+    if (doc.is_table() && doc.contains("scene")) {
+      const auto& s = doc.at("scene");
+      if (!s.is_string())
+        throw InvalidParameter("scene file " + file.string() + ":" + std::to_string(s.location().line()) +
+                               ": scene must be a string naming an embedded scene");
+      base = s.as_string().str;
     }
   }
   Scene sc = Scene::embedded(base);

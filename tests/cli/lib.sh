@@ -1,0 +1,45 @@
+# Helpers for CLI contract tests: each script is run by CTest as `bash script CLI SRCDIR`.
+set -u
+CLI=$1
+SRC=$2
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+fails=0
+checks=0
+# expect_rc RC DESCRIPTION -- command...   (stdout -> $TMP/out, stderr -> $TMP/err)
+expect_rc() {
+  local want=$1 what=$2
+  shift 3
+  checks=$((checks + 1))
+  "$@" >"$TMP/out" 2>"$TMP/err"
+  local rc=$?
+  if [ "$rc" -ne "$want" ]; then
+    echo "FAIL: $what: exit $rc, expected $want"; sed 's/^/  stderr: /' "$TMP/err" | head -5; fails=$((fails + 1))
+    return 1
+  fi
+  return 0
+}
+# expect_grep FILE PATTERN DESCRIPTION
+expect_grep() {
+  checks=$((checks + 1))
+  if ! grep -q -- "$2" "$1"; then
+    echo "FAIL: $3: '$2' not found in $(basename "$1")"; head -5 "$1" | sed 's/^/  /'; fails=$((fails + 1))
+  fi
+}
+# expect_json_keys FILE KEY... : the file is one JSON object holding every KEY (top level)
+expect_json_keys() {
+  local f=$1; shift
+  checks=$((checks + 1))
+  if ! python3 - "$f" "$@" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+missing = [k for k in sys.argv[2:] if k not in d]
+if missing:
+    print("missing keys:", missing); sys.exit(1)
+PY
+  then echo "FAIL: JSON keys in $(basename "$f")"; fails=$((fails + 1)); fi
+}
+finish() {
+  echo "$((checks - fails)) passed, $fails failed"
+  [ "$fails" -eq 0 ]
+}
