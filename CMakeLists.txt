@@ -19,6 +19,12 @@ option(COHBENCH_BENCHMARKS "Build the benchmarks" ON)
 option(COHBENCH_FUZZ "Build only the libFuzzer targets (needs clang)" OFF)
 option(COHBENCH_OPENMP "Use OpenMP in the DEM engine" ON)
 
+# ccache (optional): many build trees of the same sources share compiled objects.
+find_program(COHBENCH_CCACHE ccache)
+if(COHBENCH_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${COHBENCH_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(COHBENCH_WERROR)
   add_compile_options(-Werror)
