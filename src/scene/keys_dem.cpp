@@ -23,6 +23,19 @@ void declare_dem_keys(Schema& s) {
               "duration of each step in shear.rates (Sec. 2.1.1: 1 s intervals)", shear);
   s.integer("shear.oscillations", 5, Range::at_least(1), "number of oscillations per replicate (Sec. 2.1.3)", shear);
   s.integer("shear.replicates", 10, Range::at_least(1), "replicates in the paper's ensemble (Sec. 2.1.3)", shear);
+  // Observers and outputs of `cohbench shear` (owned by the observers room, src/dem/shear_run.h).
+  s.real("shear.sample_contact_times", 0.1, "-", Range::open_closed(0.0, 0.1),
+         "observer sample interval K*dt as a fraction of t_c (K*dt <= t_c/10: no contact born and ended unseen)", shear);
+  s.real("shear.settle_contact_times", 10.0, "-", Range::closed(1.0, 1000.0),
+         "tau_settle / t_c: quiet time that ends a collision episode (docs/theory-events.md)", shear);
+  s.integer("shear.max_size", 5, Range::closed(1, 1000), "S, largest agglomerate size tabulated (docs/conventions.md)", shear);
+  s.real("shear.output_interval", 1e-3, "s", Range::positive(), "time-series (CSV) row interval", shear);
+  s.real("shear.checkpoint_interval", 0.1, "s", Range::positive(),
+         "simulated time between checkpoints (a killed run loses at most this much)", shear);
+  s.real("shear.snapshot_interval", 0.0, "s", Range::non_negative(),
+         "particle snapshots (extended XYZ, OVITO/ParaView) every this much simulated time; 0 = off", shear);
+  s.integer("shear.summary_blocks", 20, Range::closed(2, 10000),
+            "blocks for the standard error of the summary temperature (block averaging)", shear);
   s.add_check([](const Scene& sc) {
     if (!sc.has("shear.rates")) return;
     const auto& r = sc.reals("shear.rates");

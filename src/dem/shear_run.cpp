@@ -1,0 +1,378 @@
+// cohbench dem — oscillating-shear driver (see shear_run.h).
+#include "dem/shear_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "core/atomic_file.h"
+#include "core/constants.h"
+#include "core/error.h"
+#include "core/table.h"
+#include "core/validate.h"
+#include "dem/checkpoint.h"
+#include "dem/events.h"
+#include "dem/observe_snapshot.h"
+#include "dem/snapshot.h"
+#include "dem/statistics.h"
+#include "dem/system.h"
+
+namespace cohbench::dem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Json scene_json(const scene::Scene& s) {
+  Json j = Json::object();
+  for (const auto& k : s.keys()) std::visit([&](const auto& v) { j[k] = v; }, s.value(k));
+  return j;
+}
+
+/// Everything derived from the scene that fixes the run (identical for a fresh and a resumed run).
+struct Plan {
+  DemConfig cfg;
+  double contact_time_s = 0;   // t_c at dem.reference_impact_speed [s]
+  std::int64_t sample_steps = 1;   // K
+  std::int64_t total_steps = 0;
+  std::int64_t output_every = 1;   // samples per time-series row
+  std::int64_t checkpoint_every = 1;  // samples per checkpoint
+  std::int64_t snapshot_every = 0;    // samples per snapshot (0 = off)
+  double settle_time_s = 0;
+  int max_size = 5;
+  int blocks = 20;
+  std::vector<IntervalSpec> intervals;
+  double window_start = 0, window_end = 0;
+  double mass_kg = 0, diameter_m = 0;
+};
+
+Plan make_plan(const scene::Scene& sc, int threads) {
+  Plan p;
+  p.cfg = dem_config(sc);
+  p.cfg.threads = threads;
+  p.diameter_m = sc.real("particle.diameter");
+  p.mass_kg = sc.real("particle.density") * constants::kPi / 6.0 * std::pow(p.diameter_m, 3);
+  p.contact_time_s = hertz_contact_time(0.5 * p.diameter_m, p.mass_kg, p.cfg.youngs_modulus_pa, p.cfg.poisson_ratio,
+                                        sc.real("dem.reference_impact_speed"));
+  const double dt = p.cfg.dt_s;
+  // K dt <= shear.sample_contact_times * t_c (<= t_c/10 by the key's range).
+  p.sample_steps = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::floor(sc.real("shear.sample_contact_times") * p.contact_time_s / dt)));
+  if (static_cast<double>(p.sample_steps) * dt > 0.1 * p.contact_time_s * (1 + 1e-12))
+    throw InvalidParameter("shear.sample_contact_times: dt = " + format_number(dt) + " s exceeds t_c/10 = " +
+                           format_number(0.1 * p.contact_time_s) + " s, so the observers cannot sample every t_c/10");
+  p.settle_time_s = sc.real("shear.settle_contact_times") * p.contact_time_s;
+  p.max_size = static_cast<int>(sc.integer("shear.max_size"));
+  p.blocks = static_cast<int>(sc.integer("shear.summary_blocks"));
+  const double sample_dt = static_cast<double>(p.sample_steps) * dt;
+  auto every = [&](double interval_s) {
+    return std::max<std::int64_t>(1, std::llround(interval_s / sample_dt));
+  };
+  p.output_every = every(sc.real("shear.output_interval"));
+  p.checkpoint_every = every(sc.real("shear.checkpoint_interval"));
+  const double snap = sc.real("shear.snapshot_interval");
+  p.snapshot_every = snap > 0 ? every(snap) : 0;
+  // Protocol intervals over all oscillations.
+  const auto osc = sc.integer("shear.oscillations");
+  double t = 0;
+  int index = 0;
+  for (std::int64_t c = 0; c < osc; ++c)
+    for (const auto& st : p.cfg.protocol) {
+      p.intervals.push_back({index++, st.rate_1_s, t, t + st.duration_s});
+      t += st.duration_s;
+    }
+  p.total_steps = std::llround(t / dt);
+  const auto& last = p.intervals.back();
+  p.window_start = 0.5 * (last.t_start_s + last.t_end_s);  // second half of the last interval
+  p.window_end = last.t_end_s + sample_dt;                 // (the last sample sits at t_end)
+  return p;
+}
+
+Snapshot take_snapshot(const DemSystem& sys) {
+  Snapshot s;
+  const int n = sys.size();
+  s.time_s = sys.time();
+  s.box_length_m = sys.box_length();
+  s.shear_rate_s = sys.shear_rate();
+  s.offset_m = sys.offset();
+  s.position_m.resize(n);
+  s.velocity_m_s.resize(n);
+  for (int i = 0; i < n; ++i) {
+    s.position_m[i] = sys.position(i);
+    s.velocity_m_s[i] = sys.velocity(i);
+  }
+  s.mass_kg = sys.masses();
+  s.radius_m = sys.radii();
+  const auto& b = sys.bonded_pairs();
+  s.bonds.reserve(b.size());
+  for (const auto& [i, j] : b) s.bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+  return s;
+}
+
+class ShearRun {
+ public:
+  ShearRun(scene::Scene sc, const ShearRunOptions& opt, std::optional<Json> checkpoint)
+      : scene_(std::move(sc)), opt_(opt), plan_(make_plan(scene_, opt.threads)),
+        sys_(plan_.cfg, random_particles(plan_.cfg, initial_state(scene_), derive_seed(opt.seed, opt.replicate))),
+        tracker_(EventParams{plan_.settle_time_s}),
+        stats_(plan_.max_size, static_cast<std::size_t>(sys_.size()), std::pow(sys_.box_length(), 3),
+               static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s, plan_.intervals, plan_.window_start,
+               plan_.window_end, plan_.blocks) {
+    series_.add_column("t_s", "s");
+    series_.add_column("shear_rate_1_s", "1/s");
+    series_.add_column("theta_m2_s2", "m^2/s^2");
+    series_.add_column("T_J", "J");
+    series_.add_column("agglomerates", "-");
+    series_.add_column("largest_size", "-");
+    for (int i = 1; i <= plan_.max_size; ++i) series_.add_column("n_" + std::to_string(i), "-");
+    series_.add_column("particles_above_S", "-");
+    series_.add_column("open_episodes", "-");
+    for (const char* c : {"agglomerations_cum", "breakages_cum", "rebounds_cum", "interrupted_cum",
+                          "restructurings_cum", "contact_onsets_cum"})
+      series_.add_column(c, "-");
+    if (checkpoint) restore(*checkpoint);
+  }
+
+  ShearRunResult run(ProgressSink* progress) {
+    const auto wall0 = Clock::now();
+    const std::int64_t steps0 = sys_.steps();
+    const std::int64_t K = plan_.sample_steps;
+    bool stopped = false;
+    if (samples_ == 0) sample();  // t = 0: the initial partition (no statistics yet, see sample())
+    while (sys_.steps() + K <= plan_.total_steps) {
+      sys_.run(K);
+      sample();
+      if (samples_ % plan_.checkpoint_every == 0) {
+        checkpoint(false);
+        if (opt_.stop_after_steps >= 0 && sys_.steps() >= opt_.stop_after_steps) {
+          stopped = true;
+          break;
+        }
+      }
+      report_progress(progress, static_cast<double>(sys_.steps()) / static_cast<double>(plan_.total_steps), "shear");
+    }
+    if (!stopped && sys_.steps() < plan_.total_steps) sys_.run(plan_.total_steps - sys_.steps());  // unsampled tail
+    wall_s_ += std::chrono::duration<double>(Clock::now() - wall0).count();
+    const std::int64_t steps_now = sys_.steps() - steps0;
+    const double wall_now = std::chrono::duration<double>(Clock::now() - wall0).count();
+    ShearRunResult r;
+    r.finished = !stopped;
+    r.stats = stats_json();
+    r.summary = summary_json(steps_now, wall_now);
+    if (r.finished) {
+      checkpoint(true);
+      write_outputs(r);
+    }
+    return r;
+  }
+
+ private:
+  void sample() {
+    const Snapshot s = take_snapshot(sys_);
+    const Agglomerates agg = find_agglomerates(s.size(), s.bonds);
+    tracker_.observe(s.time_s, agg);
+    const auto& labels = labels_.update(agg);
+    const Temperatures temps = measure_temperatures(s, agg, plan_.max_size);
+    // The t = 0 sample only initialises the partition; statistics start with the first K steps.
+    if (samples_ > 0) stats_.add_sample(s.time_s, temps, agg);
+    for (auto& e : tracker_.take_closed()) {
+      stats_.add_episode(e);
+      switch (e.outcome) {
+        case Outcome::Agglomeration: ++cum_[0]; break;
+        case Outcome::Breakage: ++cum_[1]; break;
+        case Outcome::Rebound: ++cum_[2]; break;
+        case Outcome::Interrupted: ++cum_[3]; break;
+      }
+    }
+    for (auto& rr : tracker_.take_restructurings()) {
+      stats_.add_restructuring(rr);
+      ++cum_[4];
+    }
+    if (samples_ % plan_.output_every == 0) {
+      std::vector<double> row = {s.time_s, s.shear_rate_s, temps.theta_particle_m2_s2, temps.T_particle_J,
+                                 static_cast<double>(agg.count())};
+      std::size_t largest = 0;
+      for (const auto& m : agg.members) largest = std::max(largest, m.size());
+      row.push_back(static_cast<double>(largest));
+      for (auto c : temps.count_by_size) row.push_back(static_cast<double>(c));
+      row.push_back(static_cast<double>(temps.particles_above_S));
+      row.push_back(static_cast<double>(tracker_.open_episodes()));
+      for (auto c : cum_) row.push_back(static_cast<double>(c));
+      row.push_back(static_cast<double>(sys_.contact_onsets()));
+      series_.add_row(row);
+    }
+    if (plan_.snapshot_every > 0 && samples_ % plan_.snapshot_every == 0) {
+      std::vector<std::uint64_t> pl(s.size());
+      std::vector<std::uint32_t> sz(s.size());
+      for (std::size_t c = 0; c < agg.count(); ++c)
+        for (auto p : agg.members[c]) {
+          pl[p] = labels[c];
+          sz[p] = static_cast<std::uint32_t>(agg.members[c].size());
+        }
+      char name[64];
+      std::snprintf(name, sizeof name, "snap_%08lld.xyz", static_cast<long long>(samples_));
+      write_extended_xyz(opt_.out_dir / "snapshots" / name, s, pl, sz);
+    }
+    ++samples_;
+  }
+
+  Json stats_json() const {
+    Json j;
+    j["format"] = "cohbench-shear-stats/1";
+    j["commit"] = build_commit();
+    j["date"] = utc_timestamp();
+    j["seed"] = opt_.seed;
+    j["replicate"] = opt_.replicate;
+    j["scene"] = scene_json(scene_);
+    const double L = sys_.box_length();
+    j["particles"] = sys_.size();
+    j["box_length_m"] = L;
+    j["box_volume_m3"] = L * L * L;
+    j["particle_mass_kg"] = plan_.mass_kg;
+    j["particle_diameter_m"] = plan_.diameter_m;
+    j["sizes"] = plan_.max_size;
+    j["dt_s"] = plan_.cfg.dt_s;
+    j["steps"] = sys_.steps();
+    j["sample_interval_s"] = static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s;
+    j["intervals"] = stats_.intervals_json();
+    j["daughters"] = stats_.daughters_json();
+    j["restructuring_breakages"] = stats_.restructuring_breakages();
+    j["fraction_particles_above_S"] = stats_.fraction_particles_above_S();
+    // Additions to the format (docs/shear-statistics.md).
+    j["cohesion"] = plan_.cfg.cohesion;
+    j["bond_distance_m"] = sys_.bond_distance();
+    j["contact_time_s"] = plan_.contact_time_s;
+    j["settle_time_s"] = plan_.settle_time_s;
+    j["multibody_starts"] = tracker_.multibody_starts();
+    j["quarantines_closed"] = tracker_.quarantines_closed();
+    j["open_episodes_at_end"] = tracker_.open_episodes();
+    j["interrupted_total"] = stats_.interrupted_total();
+    j["collisions_total"] = stats_.collisions_total();
+    j["contact_onsets"] = sys_.contact_onsets();
+    return j;
+  }
+
+  Json summary_json(std::int64_t steps_now, double wall_now) const {
+    const auto th = stats_.theta_window();
+    const auto T = stats_.T_window();
+    auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+    Json j;
+    j["granular_temperature_m2_s2"] = Json{{"mean", num(th.mean)}, {"stderr", num(th.stderr_)},
+                                           {"samples", th.samples}, {"blocks", th.blocks}};
+    j["granular_temperature_J"] = Json{{"mean", num(T.mean)}, {"stderr", num(T.stderr_)}};
+    j["window_s"] = {plan_.window_start, std::min(plan_.window_end, plan_.intervals.back().t_end_s)};
+    j["particle_steps_per_second"] =
+        wall_now > 0 ? static_cast<double>(steps_now) * sys_.size() / wall_now : 0.0;
+    j["particles"] = sys_.size();
+    j["steps"] = sys_.steps();
+    j["dt_s"] = plan_.cfg.dt_s;
+    j["simulated_time_s"] = sys_.time();
+    j["sample_interval_s"] = static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s;
+    j["contact_time_s"] = plan_.contact_time_s;
+    j["settle_time_s"] = plan_.settle_time_s;
+    j["collisions"] = stats_.collisions_total();
+    j["interrupted"] = stats_.interrupted_total();
+    const double all = static_cast<double>(stats_.collisions_total() + stats_.interrupted_total());
+    j["interrupted_fraction"] = all > 0 ? static_cast<double>(stats_.interrupted_total()) / all : 0.0;
+    j["multibody_starts"] = tracker_.multibody_starts();
+    j["restructuring_breakages"] = stats_.restructuring_breakages();
+    j["contact_onsets"] = sys_.contact_onsets();
+    const auto& c = sys_.cost();
+    j["cost_split_s"] = Json{{"neighbours", c.neighbours_s}, {"forces", c.forces_s}, {"integration", c.integration_s},
+                             {"list_builds", c.list_builds}};
+    j["wall_s_this_process"] = wall_now;
+    j["wall_s_total"] = wall_s_;
+    j["resumed"] = resumed_;
+    j["out"] = opt_.out_dir.string();
+    return j;
+  }
+
+  void checkpoint(bool finished) {
+    Json j;
+    j["format"] = kCheckpointFormat;
+    j["finished"] = finished;
+    j["scene_name"] = scene_.name();
+    j["scene_toml"] = scene_.to_toml();
+    j["seed"] = opt_.seed;
+    j["replicate"] = opt_.replicate;
+    j["samples"] = samples_;
+    j["cumulative"] = cum_;
+    j["wall_s"] = wall_s_;
+    j["dem"] = dem_state_to_json(sys_.state());
+    j["events"] = tracker_.state();
+    j["labels"] = Json{{"particle_labels", labels_.particle_labels()}, {"next", labels_.next_label()}};
+    j["statistics"] = stats_.state();
+    Json rows = Json::array();
+    for (const auto& r : series_.rows) rows.push_back(r);
+    j["series_rows"] = rows;
+    write_checkpoint(opt_.out_dir, j);
+    series_.write(opt_.out_dir / "timeseries.csv");  // the series so far, also for a killed run
+  }
+
+  void restore(const Json& j) {
+    resumed_ = true;
+    samples_ = j.at("samples").get<std::int64_t>();
+    const auto cum = j.at("cumulative").get<std::vector<std::uint64_t>>();
+    if (cum.size() != cum_.size()) throw InvalidParameter("checkpoint: cumulative counters malformed");
+    std::copy(cum.begin(), cum.end(), cum_.begin());
+    wall_s_ = j.at("wall_s").get<double>();
+    sys_.set_state(dem_state_from_json(j.at("dem")));
+    tracker_.restore(j.at("events"));
+    labels_.restore(j.at("labels").at("particle_labels").get<std::vector<std::uint64_t>>(),
+                    j.at("labels").at("next").get<std::uint64_t>());
+    stats_.restore(j.at("statistics"));
+    series_.rows.clear();
+    for (const auto& r : j.at("series_rows")) series_.rows.push_back(r.get<std::vector<std::string>>());
+  }
+
+  void write_outputs(const ShearRunResult& r) {
+    write_file_atomic(opt_.out_dir / "stats.json", r.stats.dump(2) + "\n");
+    write_file_atomic(opt_.out_dir / "summary.json", r.summary.dump(2) + "\n");
+    Table t = series_;
+    t.stamp_provenance("cohbench shear --out " + opt_.out_dir.string() + " --seed " + std::to_string(opt_.seed) +
+                       " --replicate " + std::to_string(opt_.replicate));
+    t.write(opt_.out_dir / "timeseries.csv");
+  }
+
+  scene::Scene scene_;
+  ShearRunOptions opt_;
+  Plan plan_;
+  DemSystem sys_;
+  EventTracker tracker_;
+  PersistentLabels labels_;
+  ShearStatistics stats_;
+  Table series_;
+  std::int64_t samples_ = 0;
+  std::array<std::uint64_t, 5> cum_{};  // agglomerations, breakages, rebounds, interrupted, restructurings
+  double wall_s_ = 0;
+  bool resumed_ = false;
+};
+
+}  // namespace
+
+ShearRunResult run_shear(const scene::Scene& scene, const ShearRunOptions& opt, ProgressSink* progress) {
+  require(!opt.out_dir.empty(), "--out", "(empty)", "a run directory is required");
+  require_in_range("--replicate", opt.replicate, Range::at_least(0));
+  std::filesystem::create_directories(opt.out_dir);
+  ShearRun run(scene, opt, std::nullopt);
+  return run.run(progress);
+}
+
+ShearRunResult resume_shear(const std::filesystem::path& dir, const ShearRunOptions& opt, ProgressSink* progress) {
+  const Json cp = read_checkpoint(dir);
+  scene::Scene sc = scene::Scene::embedded(cp.at("scene_name").get<std::string>());
+  sc.apply_toml(cp.at("scene_toml").get<std::string>(), (dir / kCheckpointFile).string());
+  sc.validate();
+  ShearRunOptions o = opt;
+  o.out_dir = dir;
+  o.seed = cp.at("seed").get<std::uint64_t>();
+  o.replicate = cp.at("replicate").get<int>();
+  ShearRun run(sc, o, cp);
+  return run.run(progress);
+}
+
+}  // namespace cohbench::dem
