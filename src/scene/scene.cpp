@@ -157,6 +157,10 @@ toml::value parse_toml_document(std::string_view text, std::string_view origin) 
   try {
     std::istringstream in{std::string(text)};
     return toml::parse(in, std::string(origin));
+  } catch (const toml::exception& e) {
+    const auto line = e.location().line();
+    throw InvalidParameter("scene file " + std::string(origin) + (line > 0 ? ":" + std::to_string(line) : "") +
+                           ": malformed TOML: " + std::string(e.what()));
   } catch (const std::exception& e) {
     throw InvalidParameter("scene file " + std::string(origin) + ": malformed TOML: " + std::string(e.what()));
   }
