@@ -53,6 +53,9 @@ cohbench_require(toml11 libtoml11-dev)
 if(COHBENCH_OPENMP)
   find_package(OpenMP QUIET)
 endif()
+if(NOT OpenMP_CXX_FOUND)
+  add_compile_options(-Wno-unknown-pragmas)  # serial build: `#pragma omp` lines are inert by design
+endif()
 
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE COHBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
