@@ -1,4 +1,6 @@
-// Scene keys: gas phase and unbounded riser (Table 3, Sec. 2.2). Owned by src/continuum.
+// Scene keys: gas phase and unbounded riser (Table 3, Sec. 2.2), and the numerics and open model
+// choices of the homogeneous continuum riser (continuum.*). Owned by src/continuum; every
+// choice is explained in docs/theory-riser.md.
 #include "scene/schema.h"
 
 namespace cohbench::scene {
@@ -16,6 +18,30 @@ void declare_riser_keys(Schema& s) {
   s.real_list("riser.solids_fraction_sweep", {0.0075, 0.01, 0.0125, 0.015, 0.0175, 0.02}, "-", Range::open(0.0, 0.64), 1, 1000,
               "eps_s values of the sweep (Sec. 2.2.1, Fig. 4: 0.0075 to 0.02)", riser);
   s.real("riser.initial_theta", 1e-4, "m^2/s^2", Range::positive(), "T_i/m_i at t = 0 (Sec. 2.2.2)", riser);
+
+  // ---- continuum riser: numerics (Boost.Odeint) ----
+  s.choice("continuum.stepper", "dopri5", {"dopri5", "cash_karp54", "msbdf"},
+           "error-controlled ODE stepper: Dormand-Prince 5(4) or Cash-Karp 5(4) (Boost.Odeint), or the stiff "
+           "GSL variable-order BDF with a finite-difference Jacobian", riser);
+  s.real("continuum.abs_tol", 1e-10, "-", Range::open(0.0, 1.0),
+         "absolute error tolerance on the scaled state (n_i/N0, phi_i u_i, phi_i theta_i, u_g)", riser);
+  s.real("continuum.rel_tol", 1e-8, "-", Range::open(0.0, 1.0), "relative error tolerance of the stepper", riser);
+  s.real("continuum.steady_tol", 1e-6, "1/s", Range::open(0.0, 1.0),
+         "steady state when the residual (largest relative rate of change, docs/theory-riser.md) is below this", riser);
+  s.real("continuum.check_interval", 0.02, "s", Range::positive(), "simulated time between steady-state residual checks", riser);
+  s.real("continuum.max_time", 200.0, "s", Range::positive(), "simulated time after which a run that is not steady fails", riser);
+  s.real("continuum.initial_dt", 1e-6, "s", Range::positive(), "first trial step of the adaptive stepper", riser);
+  // ---- continuum riser: choices the printed model leaves open (ERRATA) ----
+  s.choice("continuum.generation_split", "mass", {"mass", "equal"},
+           "share of the pair drag generation C_ip (u_i-u_p)^2 given to size i: m_p/(m_i+m_p) (binary-collision split) or 1/2",
+           riser);
+  s.boolean("continuum.gas_damping", false, "add the gas damping sink -3 K_g,i theta_i to Eq. 21 (absent as printed)", riser);
+  s.choice("continuum.gas_gravity", "consistent", {"consistent", "none"},
+           "gas weight: in both dP/H and Eq. 28 (consistent with Eq. 20) or in neither", riser);
+  s.real("continuum.empty_size_weight", 1e-12, "-", Range::open_closed(0.0, 1e-3),
+         "w: u_i, theta_i of a (nearly) empty size are regularised towards the mixture values with this weight", riser);
+  s.boolean("continuum.aggregation", true, "aggregation births and deaths (Eqs. 9-10, 15)", riser);
+  s.boolean("continuum.breakage", true, "breakage births and deaths (Eqs. 11-12, 14, 16)", riser);
 }
 
 }  // namespace cohbench::scene

@@ -1,0 +1,168 @@
+// `cohbench riser-continuum --inputs TABLE (--eps-s X | --sweep) [--json] [--out DIR]` — the
+// homogeneous continuum riser (Eqs. 8-28) integrated to a steady state, frame-shifted to the
+// mean gas velocity of Table 3; the continuum side of Figure 4 (phi_i and J vs eps_s).
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli/command.h"
+#include "continuum/inputs_table.h"
+#include "continuum/riser_solver.h"
+#include "core/atomic_file.h"
+#include "core/table.h"
+#include "core/validate.h"
+
+namespace cohbench::cli {
+
+namespace {
+
+std::vector<double> to_vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+Json result_json(const continuum::RiserResult& r) {
+  // Keys of the public contract first (issue #7), then extras.
+  return Json{{"eps_s", r.eps_s},
+              {"phi", to_vec(r.phi)},
+              {"entrainment_kg_m2_s", to_vec(r.entrainment)},
+              {"total_entrainment_kg_m2_s", r.total_entrainment},
+              {"theta_m2_s2", to_vec(r.theta)},
+              {"u_m_s", to_vec(r.u)},
+              {"u_gas_m_s", r.u_gas},
+              {"steady_residual", r.steady_residual},
+              {"mass_conservation_error", r.mass_conservation_error},
+              {"time_to_steady_s", r.time_to_steady},
+              {"e_eff_like_pairs", to_vec(r.e_eff)},
+              {"frame_shift_m_s", r.frame_shift},
+              {"momentum_error", r.momentum_error},
+              {"steps", r.stats.steps},
+              {"rejected_steps", r.stats.rejected},
+              {"rhs_evaluations", r.stats.rhs_evals}};
+}
+
+Table sweep_table(const std::vector<continuum::RiserResult>& rs, int S) {
+  Table t;
+  t.add_column("eps_s", "-");
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k), "-", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("J_" + std::to_string(k) + "_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  t.add_column("J_total_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("theta_" + std::to_string(k) + "_m2_s2", "m^2/s^2", 1e-6, 1e-14);
+  for (int k = 1; k <= S; ++k) t.add_column("u_" + std::to_string(k) + "_m_s", "m/s", 1e-6, 1e-10);
+  t.add_column("steady_residual", "1/s");
+  t.add_column("time_to_steady_s", "s");
+  for (const auto& r : rs) {
+    std::vector<double> row{r.eps_s};
+    for (int k = 0; k < S; ++k) row.push_back(r.phi(k));
+    for (int k = 0; k < S; ++k) row.push_back(r.entrainment(k));
+    row.push_back(r.total_entrainment);
+    for (int k = 0; k < S; ++k) row.push_back(r.theta(k));
+    for (int k = 0; k < S; ++k) row.push_back(r.u(k));
+    row.push_back(r.steady_residual);
+    row.push_back(r.time_to_steady);
+    t.add_row(row);
+  }
+  return t;
+}
+
+/// gnuplot script for Figure 4 (continuum curves): (a) phi_i vs eps_s, (b) J_i and J vs eps_s.
+std::string figure4_script(int S) {
+  std::ostringstream g;
+  g << "# Figure 4 (continuum curves), written by cohbench riser-continuum --sweep --out DIR\n"
+       "set terminal pngcairo size 1200,480 enhanced font 'Sans,10'\n"
+       "set output 'figure4_continuum.png'\n"
+       "set datafile separator ','\n"
+       "set datafile commentschars '#'\n"
+       "set key autotitle columnhead outside right\n"
+       "set multiplot layout 1,2\n"
+       "set title '(a) fraction of particles in each size'\n"
+       "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel '{/Symbol f}_i'\nset logscale y\n";
+  g << "plot for [k=2:" << S + 1 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
+  g << "unset logscale y\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n";
+  g << "plot for [k=" << S + 2 << ":" << 2 * S + 2 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
+  g << "unset multiplot\n";
+  return g.str();
+}
+
+}  // namespace
+
+COHBENCH_COMMAND(riser_continuum, "riser-continuum",
+                 "homogeneous continuum riser (Eqs. 8-28) to steady state; Figure 4 continuum curves") {
+  CommonFlags f;
+  OptionParser p("cohbench riser-continuum --inputs TABLE (--eps-s X | --sweep) [--json] [--out DIR] [--set KEY=VALUE]",
+                 "Integrates the spatially homogeneous continuum model of the unbounded riser (population\n"
+                 "balance Eqs. 8-16, momentum Eq. 20, granular energy Eq. 21 per size, gas Eqs. 27-28) from\n"
+                 "all singlets at rest with T_i/m_i = 1e-4 m^2/s^2 to a steady state (residual below\n"
+                 "continuum.steady_tol), then shifts every velocity so that u_g = riser.target_gas_velocity.\n"
+                 "TABLE: CSV with '#' lines and columns i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m (i <= j).\n"
+                 "--sweep runs riser.solids_fraction_sweep (0.0075 ... 0.02). --out DIR writes\n"
+                 "riser_continuum_sweep.csv and Figure 4 (figure4_continuum.gp, .png with gnuplot).\n"
+                 "Choices and numerics: see `cohbench scene show riser` (continuum.*) and docs/theory-riser.md.",
+                 f, kOptJson | kOptOut | kOptScene);
+  std::string inputs;
+  double eps = -1;
+  bool sweep = false;
+  p.options().add_options()("inputs", po::value<std::string>(&inputs)->value_name("TABLE"), "continuum-inputs CSV")(
+      "eps-s", po::value<double>(&eps)->value_name("X"), "one total solids fraction in (0, 0.64)")(
+      "sweep", po::bool_switch(&sweep), "run the eps_s sweep (riser.solids_fraction_sweep)");
+  po::variables_map vm;
+  if (!p.parse(args, vm)) return kExitOk;
+  if (inputs.empty()) throw UsageError("riser-continuum needs --inputs TABLE (e.g. reference-data/sample-continuum-inputs.csv)");
+  if (sweep == vm.count("eps-s") > 0) throw UsageError("riser-continuum needs exactly one of --eps-s X or --sweep");
+  scene::Scene sc = load_scene(f, scene::kRiserScene);
+  if (!sweep) {
+    require_in_range("--eps-s", eps, Range::open(0.0, 0.64));
+    sc.set("riser.solids_fraction", eps, "--eps-s");
+  }
+  const continuum::RiserParams params = continuum::riser_params(sc);
+  const continuum::ContinuumInputs in = continuum::read_continuum_inputs(inputs, params.sizes);
+  const std::vector<double> eps_values = sweep ? sc.reals("riser.solids_fraction_sweep") : std::vector<double>{eps};
+  TtyProgress progress(progress_wanted(f));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto results = continuum::solve_sweep(params, in, eps_values, progress.enabled() ? &progress : nullptr);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress.finish();
+
+  if (!f.out.empty()) {
+    const std::filesystem::path dir(f.out);
+    Table t = sweep_table(results, params.sizes);
+    t.set_meta("inputs", inputs);
+    t.set_meta("stepper", continuum::to_string(params.stepper));
+    t.stamp_provenance("cohbench riser-continuum --inputs " + inputs + (sweep ? " --sweep" : " --eps-s " + format_number(eps)));
+    t.write(dir / "riser_continuum_sweep.csv");
+    write_file_atomic(dir / "figure4_continuum.gp", figure4_script(params.sizes));
+    if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+      const std::string cmd = "cd '" + dir.string() + "' && gnuplot figure4_continuum.gp";
+      if (std::system(cmd.c_str()) != 0) std::cerr << "warning: gnuplot failed on " << (dir / "figure4_continuum.gp") << "\n";
+    }
+  }
+  if (f.json) {
+    if (sweep) {
+      Json arr = Json::array();
+      for (const auto& r : results) arr.push_back(result_json(r));
+      print_json(Json{{"inputs", inputs}, {"sizes", params.sizes}, {"stepper", continuum::to_string(params.stepper)},
+                      {"wall_time_s", wall}, {"results", arr}});
+    } else {
+      Json j = result_json(results.front());
+      j["inputs"] = inputs;
+      j["stepper"] = continuum::to_string(params.stepper);
+      j["wall_time_s"] = wall;
+      print_json(j);
+    }
+    return kExitOk;
+  }
+  std::cout << "riser-continuum: inputs " << inputs << ", S = " << params.sizes << ", stepper "
+            << continuum::to_string(params.stepper) << ", wall " << std::setprecision(3) << wall << " s\n";
+  for (const auto& r : results) {
+    std::cout << std::setprecision(6) << "eps_s = " << r.eps_s << "  (steady at t = " << r.time_to_steady
+              << " s, residual " << r.steady_residual << ", mass error " << r.mass_conservation_error << ")\n";
+    std::cout << "  size  phi           u [m/s]       theta [m2/s2]  J [kg/m2/s]\n";
+    for (int k = 0; k < params.sizes; ++k)
+      std::cout << "  " << std::setw(4) << k + 1 << "  " << std::setw(12) << r.phi(k) << "  " << std::setw(12) << r.u(k)
+                << "  " << std::setw(13) << r.theta(k) << "  " << std::setw(12) << r.entrainment(k) << "\n";
+    std::cout << "  u_gas = " << r.u_gas << " m/s, total J = " << r.total_entrainment << " kg/(m^2 s)\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace cohbench::cli
