@@ -17,4 +17,8 @@ inline constexpr double kInitialRandomFraction = 0.01;
 /// Default standard deviation of the random velocity part when the initial rate is 0 [m/s].
 inline constexpr double kInitialRandomSpeedAtRest = 0.01;
 
+/// Below this many particles the loops run on one thread (fork/join costs more than the work;
+/// the result is the same either way: every particle's sum has a fixed order).
+inline constexpr int kParallelMinParticles = 1024;
+
 }  // namespace cohbench::dem

@@ -308,7 +308,7 @@ void DemSystem::build_neighbours() {
   nbr_start_.assign(static_cast<std::size_t>(n) + 1, 0);
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     int count = 0;
     for_candidates(i, [&](int j) { count += accept(i, j) ? 1 : 0; });
@@ -318,7 +318,7 @@ void DemSystem::build_neighbours() {
   nbr_j_.resize(static_cast<std::size_t>(nbr_start_[n]));
   nbr_contact_.assign(nbr_j_.size(), 0);
   nbr_bond_.assign(nbr_j_.size(), 0);
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     int k = nbr_start_[i];
     for_candidates(i, [&](int j) {
@@ -374,12 +374,9 @@ void DemSystem::compute_forces() {
   const double coh_range = coh_range_, bond_d = bond_distance_;
   const bool uniform = uniform_;
   const contact::HertzPair pair0 = pair_;
-  const double d0 = coh_d0_, inv_h = coh_inv_h_;
-  const double* table = coh_table_.data();
-  const int table_last = static_cast<int>(coh_table_.size()) - 2;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     std::uint32_t onsets = 0;
@@ -416,19 +413,7 @@ void DemSystem::compute_forces() {
       } else {
         nbr_contact_[e] = 0;
       }
-      if (coh) {  // Eqs. (2)-(7) via the tabulated surrogate; Eq. (3) below D_min
-        double fc;
-        if (gap <= d0) {
-          fc = table[0];
-        } else {
-          const double u = (gap - d0) * inv_h;
-          int k = static_cast<int>(u);
-          if (k > table_last) k = table_last;
-          const double w = u - k;
-          fc = table[k] + w * (table[k + 1] - table[k]);
-        }
-        fn -= fc;  // attractive
-      }
+      if (coh) fn -= cohesion_force(gap);  // Eqs. (2)-(7), tabulated; Eq. (3) below D_min; attractive
       nbr_bond_[e] = gap < bond_d || gap < 0.0 ? 1 : 0;
       fxi += fn * nx;
       fyi += fn * ny;
@@ -470,7 +455,7 @@ void DemSystem::kick(double h) {
   const int n = size();
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     const double a = h * inv_mass_[i];
     vx_[i] += a * fx_[i];
@@ -485,7 +470,7 @@ void DemSystem::drift(double h) {
   const double half_l = 0.5 * cfg_.box_length_m;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     // peculiar path length since the list build (rebuild criterion)
     const double cx = vx_[i] - rate * (y_[i] - half_l);
@@ -495,7 +480,7 @@ void DemSystem::drift(double h) {
     z_[i] += h * vz_[i];
   }
   strain_since_build_ += std::abs(rate) * h;
-  offset_ += rate * h * 1.0;  // d offset/dt = gamma_dot
+  offset_ += rate * cfg_.box_length_m * h;  // d offset/dt = gamma_dot L
   const double l = cfg_.box_length_m;
   if (offset_ >= l || offset_ < 0.0) offset_ = wrap_coord(offset_, l);
 }
@@ -507,7 +492,7 @@ void DemSystem::wrap() {
   const double off = offset_;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     // Lees-Edwards crossing of the sheared faces: position shift by the offset, velocity remap.
     if (y_[i] >= l) {
@@ -682,7 +667,7 @@ void DemSystem::brute_force_forces(std::vector<double>& fx, std::vector<double>&
               const double vn = -(rvx * nx + rvy * ny + rvz * nz);
               fn = pair_for(mass_[i], mass_[j], radius_[i], radius_[j]).normal_force(-gap, vn);
             }
-            if (cfg_.cohesion) fn -= cfg_.cohesion_force_n(std::max(gap, cfg_.min_separation_m));
+            if (cfg_.cohesion) fn -= cohesion_force(gap);  // same tabulated law as the pair loop
             fx[i] += fn * nx;
             fy[i] += fn * ny;
             fz[i] += fn * nz;
@@ -705,6 +690,7 @@ DemState DemSystem::state() const {
   s.step = step_;
   s.contact_onsets = onsets_total_;
   s.contacts = contact_pairs();
+  s.fx = fx_, s.fy = fy_, s.fz = fz_;
   return s;
 }
 
@@ -737,6 +723,11 @@ void DemSystem::set_state(const DemState& s) {
   }
   compute_forces();
   onsets_total_ = s.contact_onsets;
+  if (!s.fx.empty()) {
+    require(same(s.fx.size()) && same(s.fy.size()) && same(s.fz.size()), "DemState.fx/fy/fz", "sizes",
+            "empty or the particle count " + std::to_string(n));
+    fx_ = s.fx, fy_ = s.fy, fz_ = s.fz;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

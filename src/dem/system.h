@@ -12,7 +12,7 @@
 //     Sec. 5.3 (Verlet and cell lists), Sec. 11.3 (Lees-Edwards).
 //   Geometry: cube [0, L)^3. Shear of the x velocity in the y direction: the periodic image of
 //     the box above (y + L) is displaced by +offset in x and moves with +gamma_dot L in x.
-//     d offset / dt = gamma_dot(t); the offset is kept in [0, L) (equivalent modulo L).
+//     d offset / dt = gamma_dot(t) L; the offset is kept in [0, L) (equivalent modulo L).
 //   Streaming profile (docs/conventions.md, "## DEM"): u_stream(y) = gamma_dot (y - L/2) x_hat
 //     for y in [0, L). The peculiar velocity is c = v - u_stream(y).
 //   Crossing the sheared faces: a particle leaving through y = L re-enters at y - L with
@@ -116,6 +116,9 @@ struct DemState {
   /// Per pair (i < j, ids' array indices) that was in contact at the last force evaluation;
   /// needed so that a restarted run counts the same collision onsets.
   std::vector<std::pair<int, int>> contacts;
+  /// Forces of the last evaluation [N] (velocity Verlet evaluates the damping with the half-step
+  /// velocity, so they cannot be recomputed from x, v). Empty: recomputed on set_state.
+  std::vector<double> fx, fy, fz;
 };
 
 /// Wall-clock cost split of the engine [s], accumulated since construction or reset_timers().
@@ -277,6 +280,16 @@ class DemSystem {
   void kick(double dt);
   void track(double dt);
   int threads() const;
+  /// Tabulated F_coh(D) [N] (attractive magnitude) at surface gap D [m]; Eq. (3) below D_min.
+  double cohesion_force(double gap) const {
+    if (gap <= coh_d0_) return coh_table_[0];
+    const double u = (gap - coh_d0_) * coh_inv_h_;
+    const int last = static_cast<int>(coh_table_.size()) - 2;
+    int k = static_cast<int>(u);
+    if (k > last) k = last;
+    const double w = u - k;
+    return coh_table_[k] + w * (coh_table_[k + 1] - coh_table_[k]);
+  }
   /// Hertz pair constants for masses mi, mj [kg] and radii ri, rj [m] (Table 2).
   contact::HertzPair pair_for(double mi, double mj, double ri, double rj) const {
     contact::HertzPair p = pair_;
