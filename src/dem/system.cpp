@@ -163,7 +163,6 @@ void DemSystem::init_derived() {
   const std::size_t n = x_.size();
   fx_.assign(n, 0.0), fy_.assign(n, 0.0), fz_.assign(n, 0.0);
   path_.assign(n, 0.0);
-  onsets_.assign(n, 0);
   max_radius_ = *std::max_element(radius_.begin(), radius_.end());
   {
     const contact::Body b0{radius_[0], mass_[0], cfg_.youngs_modulus_pa, cfg_.poisson_ratio};
@@ -335,6 +334,7 @@ void DemSystem::build_neighbours() {
     }
   }
   std::fill(path_.begin(), path_.end(), 0.0);
+  max_path_ = 0.0;
   strain_since_build_ = 0.0;
   ++cost_.list_builds;
   cost_.neighbours_s += seconds_since(t0);
@@ -348,16 +348,8 @@ bool DemSystem::needs_rebuild() const {
   // p the peculiar path length since the build and Gamma = integral |gamma_dot| dt. The images
   // across the sheared faces follow the same bound (their offset moves exactly with the
   // streaming), so the LE offset needs no separate term. Rebuild when
-  //   p_max1 + p_max2 + Gamma r_list >= skin  (with a 1% margin for the O(dt) step error).
-  double m1 = 0.0, m2 = 0.0;
-  for (double p : path_) {
-    if (p > m1) {
-      m2 = m1;
-      m1 = p;
-    } else if (p > m2) {
-      m2 = p;
-    }
-  }
+  //   2 p_max + Gamma r_list >= skin  (with a 1% margin for the O(dt) step error).
+  const double m1 = max_path_, m2 = max_path_;  // p_i + p_j <= 2 max p
   return (m1 + m2 + strain_since_build_ * list_cutoff_) * kRebuildSafety >= skin_;
 }
 
@@ -376,7 +368,9 @@ void DemSystem::compute_forces() {
   const contact::HertzPair pair0 = pair_;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
+  std::uint64_t onsets_pass = 0;  // integer sum: order-independent
+  int bad = 0;
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles) reduction(+ : onsets_pass) reduction(| : bad)
   for (int i = 0; i < n; ++i) {
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     std::uint32_t onsets = 0;
@@ -422,12 +416,13 @@ void DemSystem::compute_forces() {
     fx_[i] = fxi;
     fy_[i] = fyi;
     fz_[i] = fzi;
-    onsets_[i] = onsets;
+    onsets_pass += onsets;
+    bad |= std::isfinite(fxi + fyi + fzi) ? 0 : 1;
   }
-  for (int i = 0; i < n; ++i) onsets_total_ += onsets_[i];
+  onsets_total_ += onsets_pass;
   bonded_valid_ = false;
   cost_.forces_s += seconds_since(t0);
-  check_forces();
+  if (bad) check_forces();  // throws NumericalFailure naming the particles
 }
 
 void DemSystem::check_forces() const {
@@ -464,62 +459,54 @@ void DemSystem::kick(double h) {
   }
 }
 
-void DemSystem::drift(double h) {
+void DemSystem::kick_drift_wrap(double hk, double h) {
+  // One pass over the particles: v += hk F/m; peculiar path length; x += h v; Lees-Edwards wrap
+  // with the offset at the end of the step (the image has moved on with the boundary).
   const int n = size();
-  const double rate = rate_at(time_);
-  const double half_l = 0.5 * cfg_.box_length_m;
+  const double rate = rate_at(time_);  // the rate of the step [t_n, t_n + dt)
+  const double l = cfg_.box_length_m, half_l = 0.5 * l;
+  double off = offset_ + rate * l * h;  // d offset/dt = gamma_dot L
+  if (off >= l || off < 0.0) off = wrap_coord(off, l);
+  const double gl = rate * l;
+  double pmax = 0.0;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles) reduction(max : pmax)
   for (int i = 0; i < n; ++i) {
-    // peculiar path length since the list build (rebuild criterion)
-    const double cx = vx_[i] - rate * (y_[i] - half_l);
-    path_[i] += h * std::sqrt(cx * cx + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
-    x_[i] += h * vx_[i];
-    y_[i] += h * vy_[i];
-    z_[i] += h * vz_[i];
-  }
-  strain_since_build_ += std::abs(rate) * h;
-  offset_ += rate * cfg_.box_length_m * h;  // d offset/dt = gamma_dot L
-  const double l = cfg_.box_length_m;
-  if (offset_ >= l || offset_ < 0.0) offset_ = wrap_coord(offset_, l);
-}
-
-void DemSystem::wrap() {
-  const int n = size();
-  const double l = cfg_.box_length_m;
-  const double gl = rate_at(time_) * l;
-  const double off = offset_;
-  const int nt = threads();
-  (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
-  for (int i = 0; i < n; ++i) {
-    // Lees-Edwards crossing of the sheared faces: position shift by the offset, velocity remap.
-    if (y_[i] >= l) {
-      y_[i] -= l;
-      x_[i] -= off;
-      vx_[i] -= gl;
-    } else if (y_[i] < 0.0) {
-      y_[i] += l;
-      x_[i] += off;
-      vx_[i] += gl;
+    const double a = hk * inv_mass_[i];
+    double vx = vx_[i] + a * fx_[i], vy = vy_[i] + a * fy_[i], vz = vz_[i] + a * fz_[i];
+    const double cx = vx - rate * (y_[i] - half_l);
+    const double p = path_[i] + h * std::sqrt(cx * cx + vy * vy + vz * vz);
+    path_[i] = p;
+    pmax = p > pmax ? p : pmax;
+    double x = x_[i] + h * vx, y = y_[i] + h * vy, z = z_[i] + h * vz;
+    if (y >= l) {  // crossed the top face: re-enter at the bottom, shifted by -offset, v_x - gamma_dot L
+      y -= l;
+      x -= off;
+      vx -= gl;
+    } else if (y < 0.0) {
+      y += l;
+      x += off;
+      vx += gl;
     }
-    if (!(y_[i] >= 0.0 && y_[i] < l)) y_[i] = wrap_coord(y_[i], l);
-    if (!(x_[i] >= 0.0 && x_[i] < l)) x_[i] = wrap_coord(x_[i], l);
-    if (!(z_[i] >= 0.0 && z_[i] < l)) z_[i] = wrap_coord(z_[i], l);
+    if (!(y >= 0.0 && y < l)) y = wrap_coord(y, l);
+    if (!(x >= 0.0 && x < l)) x = wrap_coord(x, l);
+    if (!(z >= 0.0 && z < l)) z = wrap_coord(z, l);
+    x_[i] = x, y_[i] = y, z_[i] = z;
+    vx_[i] = vx, vy_[i] = vy, vz_[i] = vz;
   }
+  max_path_ = pmax;
+  strain_since_build_ += std::abs(rate) * h;
+  offset_ = off;
 }
 
 void DemSystem::step() {
   const double h = cfg_.dt_s;
   auto t0 = Clock::now();
-  if (cfg_.integrator == Integrator::SemiImplicitEuler) {
-    kick(h);  // v_{n+1} = v_n + F(x_n, v_n)/m dt
-  } else {
-    kick(0.5 * h);  // v_{n+1/2}
-  }
-  drift(h);  // x_{n+1} = x_n + v dt; offset += gamma_dot dt
-  wrap();    // with the rate of the step just taken
+  // Semi-implicit Euler: v_{n+1} = v_n + F(x_n, v_n)/m dt, x_{n+1} = x_n + v_{n+1} dt.
+  // Velocity Verlet: v_{n+1/2} = v_n + F_n/(2m) dt, x_{n+1} = x_n + v_{n+1/2} dt, F_{n+1},
+  // v_{n+1} = v_{n+1/2} + F_{n+1}/(2m) dt.
+  kick_drift_wrap(cfg_.integrator == Integrator::SemiImplicitEuler ? h : 0.5 * h, h);
   time_ += h;
   ++step_;
   cost_.integration_s += seconds_since(t0);

@@ -275,10 +275,8 @@ class DemSystem {
   bool needs_rebuild() const;
   void compute_forces();
   void check_forces() const;
-  void drift(double dt);
-  void wrap();
+  void kick_drift_wrap(double kick_dt, double drift_dt);
   void kick(double dt);
-  void track(double dt);
   int threads() const;
   /// Tabulated F_coh(D) [N] (attractive magnitude) at surface gap D [m]; Eq. (3) below D_min.
   double cohesion_force(double gap) const {
@@ -307,6 +305,7 @@ class DemSystem {
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, fx_, fy_, fz_;
   // peculiar path length integral |v - u_stream| dt since the last list build [m]
   std::vector<double> path_;
+  double max_path_ = 0.0;
   double strain_since_build_ = 0.0;  // integral of |gamma_dot| dt since the last build [-]
 
   double offset_ = 0.0, time_ = 0.0;
@@ -330,7 +329,6 @@ class DemSystem {
   // cells
   std::vector<int> cell_head_, cell_next_;
   int ncell_ = 1;
-  std::vector<std::uint32_t> onsets_;  // per particle onsets in the last pass (i < j only)
   std::uint64_t onsets_total_ = 0;
   std::vector<int> old_start_, old_j_;
   std::vector<std::uint8_t> old_contact_;
