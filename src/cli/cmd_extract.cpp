@@ -1,0 +1,147 @@
+// `cohbench extract RUN_DIR... --out DIR` — continuum inputs (v_a,crit, v_b,crit, d_ij per pair, with
+// bootstrap confidence intervals and censoring bounds) from the per-replicate statistics of
+// `cohbench shear` (Sec. 2.1.3 of Kellogg et al. 2023), the inputs CSV and Figure 3.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <cmath>
+
+#include "cli/command.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/validate.h"
+#include "extraction/continuum_inputs.h"
+
+namespace cohbench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// RUN_DIR/stats.json, a stats.json file, or a folder whose sub-folders hold stats.json files.
+std::vector<fs::path> stats_files(const std::vector<std::string>& args) {
+  std::vector<fs::path> out;
+  for (const auto& a : args) {
+    const fs::path p(a);
+    if (fs::is_regular_file(p)) {
+      out.push_back(p);
+    } else if (fs::is_directory(p) && fs::exists(p / "stats.json")) {
+      out.push_back(p / "stats.json");
+    } else if (fs::is_directory(p)) {
+      std::vector<fs::path> sub;
+      for (const auto& e : fs::directory_iterator(p))
+        if (e.is_directory() && fs::exists(e.path() / "stats.json")) sub.push_back(e.path() / "stats.json");
+      if (sub.empty())
+        throw InvalidParameter("RUN_DIR '" + a + "': no stats.json in it or in its sub-folders (run `cohbench shear --out DIR` first)");
+      std::sort(sub.begin(), sub.end());
+      out.insert(out.end(), sub.begin(), sub.end());
+    } else {
+      throw InvalidParameter("RUN_DIR '" + a + "': no such file or folder");
+    }
+  }
+  return out;
+}
+
+std::string cell(double v) {
+  if (std::isnan(v)) return "-";
+  std::ostringstream os;
+  os << std::setprecision(3) << v;
+  return os.str();
+}
+
+std::string est_text(const extraction::Estimate& e, double scale) {
+  switch (e.censor) {
+    case extraction::Censor::UpperBound: return "<= " + cell(e.value * scale);
+    case extraction::Censor::LowerBound: return ">= " + cell(e.value * scale);
+    case extraction::Censor::Undetermined: return "undetermined";
+    case extraction::Censor::None: break;
+  }
+  return cell(e.value * scale) + " [" + cell(e.lo * scale) + ", " + cell(e.hi * scale) + "]";
+}
+
+}  // namespace
+
+COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) from `shear` replicates; Figure 3") {
+  CommonFlags f;
+  OptionParser p("cohbench extract RUN_DIR... --out DIR [--json] [--quick] [--seed N] [--set extraction.KEY=V]",
+                 "Merges the per-replicate statistics (RUN_DIR/stats.json, format cohbench-shear-stats/1, written by\n"
+                 "`cohbench shear --out RUN_DIR`; a folder of such RUN_DIRs is also accepted), time-averages them as\n"
+                 "Sec. 2.1.3 of the paper does, inverts Eqs. 18-19 for v_a,crit and v_b,crit and Eq. 17 for d_ij for\n"
+                 "every pair i <= j <= S, with bootstrap confidence intervals over replicates. Censored cells (no\n"
+                 "collision, no agglomeration, all stuck, no breakage, all broke) report a one-sided bound and a flag.\n"
+                 "Writes DIR/continuum_inputs.csv (the table the continuum riser reads), DIR/extract.json and\n"
+                 "DIR/figure3.gp (+ figure3.png when gnuplot is installed). Settings: scene keys extraction.*\n"
+                 "(`cohbench scene show` lists them). --quick uses 200 bootstrap resamples. See\n"
+                 "docs/theory-extraction.md.",
+                 f, kOptAll);
+  std::vector<std::string> runs;
+  bool no_plot = false;
+  p.options().add_options()("runs", po::value<std::vector<std::string>>(&runs), "RUN_DIR...")(
+      "no-plot", po::bool_switch(&no_plot), "do not run gnuplot");
+  p.positional("runs", -1);
+  po::variables_map vm;
+  if (!p.parse(args, vm)) return kExitOk;
+  if (runs.empty()) throw UsageError("extract needs at least one RUN_DIR (a folder with stats.json)");
+  if (f.out.empty()) throw UsageError("extract needs --out DIR");
+
+  const scene::Scene sc = load_scene(f, scene::kShearScene);
+  extraction::ExtractionParams params = extraction::extraction_params(sc);
+  params.seed = f.seed;
+  constexpr int kQuickResamples = 200;  // CI-depth bootstrap: percentile error ~ 1/sqrt(B) of a tail
+  if (f.quick) {
+    bool explicit_b = false;
+    for (const auto& s : f.sets) explicit_b = explicit_b || s.rfind("extraction.bootstrap_resamples=", 0) == 0;
+    if (!explicit_b) params.bootstrap_resamples = std::min(params.bootstrap_resamples, kQuickResamples);
+  }
+
+  std::vector<extraction::ReplicateStats> reps;
+  for (const auto& file : stats_files(runs)) reps.push_back(extraction::read_replicate_stats(file));
+  TtyProgress progress(progress_wanted(f));
+  const extraction::ContinuumInputs x = extraction::extract_continuum_inputs(reps, params, &progress);
+  progress.finish();
+
+  std::string generator = "cohbench extract";
+  for (const auto& a : args) generator += " " + a;
+  const fs::path out(f.out);
+  extraction::to_table(x, generator).write(out / "continuum_inputs.csv");
+  Json j = extraction::to_json(x);
+  write_file_atomic(out / "extract.json", j.dump(2) + "\n");
+  write_file_atomic(out / "figure3.gp", extraction::figure3_gnuplot("continuum_inputs.csv", "figure3.png"));
+  bool plotted = false;
+  if (!no_plot && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    const std::string cmd = "cd '" + out.string() + "' && gnuplot figure3.gp >/dev/null 2>&1";
+    plotted = std::system(cmd.c_str()) == 0;
+  }
+  j["files"] = Json::array({(out / "continuum_inputs.csv").string(), (out / "extract.json").string(),
+                            (out / "figure3.gp").string()});
+  if (plotted) j["files"].push_back((out / "figure3.png").string());
+
+  if (f.json) {
+    print_json(j);
+    return kExitOk;
+  }
+  std::cout << "merged " << x.replicates << " replicate(s), " << x.cells << " shear intervals, S = " << x.sizes
+            << "; theta (particle) = " << cell(x.granular_temperature_m2_s2) << " m^2/s^2\n";
+  std::cout << "CIs: " << extraction::to_string(params.interval) << " bootstrap over " << x.resampling_unit << "s, "
+            << params.bootstrap_resamples << " resamples, level " << params.confidence_level << "; averaging "
+            << extraction::to_string(params.averaging) << ", temperature " << extraction::to_string(params.temperature)
+            << "\n";
+  std::cout << std::left << std::setw(6) << "pair" << std::setw(10) << "coll" << std::setw(9) << "agg" << std::setw(9)
+            << "break" << std::setw(28) << "v_a,crit [m/s]" << std::setw(28) << "v_b,crit [m/s]" << "d_ij [um]\n";
+  for (const auto& r : x.pairs)
+    std::cout << std::setw(6) << (std::to_string(r.i) + "-" + std::to_string(r.j)) << std::setw(10) << cell(r.collisions)
+              << std::setw(9) << cell(r.agglomerations) << std::setw(9) << cell(r.breakages) << std::setw(28)
+              << est_text(r.v_a_crit_m_s, 1.0) << std::setw(28) << est_text(r.v_b_crit_m_s, 1.0)
+              << est_text(r.d_coll_m, 1e6) << "\n";
+  const auto& sf = x.singlet_only_breakage_fraction;
+  std::cout << "breakages ending in singlets only: " << cell(sf.value) << " [" << cell(sf.lo) << ", " << cell(sf.hi)
+            << "] of " << cell(x.daughter_breakages) << "; particles in agglomerates > S: "
+            << cell(x.fraction_particles_above_S.value) << "\n";
+  for (const auto& n : x.notes) std::cout << "note: " << n << "\n";
+  for (const auto& file : j["files"]) std::cout << "wrote " << file.get<std::string>() << "\n";
+  return kExitOk;
+}
+
+}  // namespace cohbench::cli
