@@ -53,8 +53,20 @@ inline void le_minimum_image(double& dx, double& dy, double& dz, double l, doubl
     dx += offset;
     shift_y = -1;
   }
-  dx -= l * std::round(dx / l);
-  dz -= l * std::round(dz / l);
+  // Inputs are wrapped into [0, L) and offset in [0, L), so |dx| < 2L and |dz| < L: at most two
+  // shifts, written symmetrically in sign so that d_ji = -d_ij bit for bit (Newton's third law).
+  if (dx > half_l) {
+    dx -= l;
+    if (dx > half_l) dx -= l;
+  } else if (dx < -half_l) {
+    dx += l;
+    if (dx < -half_l) dx += l;
+  }
+  if (dz > half_l) {
+    dz -= l;
+  } else if (dz < -half_l) {
+    dz += l;
+  }
 }
 
 }  // namespace
@@ -89,8 +101,16 @@ void validate(const DemConfig& c) {
 
 std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
                                     double box_length_m, double offset_m, int& shift_y) {
+  // General inputs (not necessarily wrapped): reduce y first (it decides the image row), then x, z.
+  const double l = box_length_m, half_l = 0.5 * l;
   double dx = ri[0] - rj[0], dy = ri[1] - rj[1], dz = ri[2] - rj[2];
-  le_minimum_image(dx, dy, dz, box_length_m, 0.5 * box_length_m, offset_m, shift_y);
+  const double ky = std::round(dy / l);
+  dy -= ky * l;
+  dx -= ky * offset_m;
+  shift_y = static_cast<int>(ky);
+  dx -= l * std::round(dx / l);
+  dz -= l * std::round(dz / l);
+  (void)half_l;
   return {dx, dy, dz};
 }
 
