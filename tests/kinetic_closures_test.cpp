@@ -5,10 +5,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scene/scene.h"
+#include "kinetic/closure_options.h"
 #include "kinetic/collision_frequency.h"
 #include "kinetic/drag_bso.h"
 #include "kinetic/effective_restitution.h"
 #include "kinetic/iddir_arastoopour.h"
+#include "kinetic/maxwellian_exchange.h"
 #include "kinetic/radial_distribution.h"
 #include "kinetic/success_factors.h"
 
@@ -327,4 +330,38 @@ TEST(KineticIddirArastoopour, RejectsBadInput) {
   EXPECT_THROW(ia_pair_params(bad, bad), InvalidParameter);
   const IaSpecies s = size_k(1, 1e-4, 1e10);
   EXPECT_THROW(ia_drag_coefficient(s, s, 1.0, 1.2), InvalidParameter);
+}
+
+// ---- closure options ---------------------------------------------------------------
+TEST(KineticClosureOptions, SceneKeysAndParsing) {
+  auto sc = scene::Scene::embedded(scene::kRiserScene);
+  const ClosureOptions d = closure_options(sc);
+  EXPECT_EQ(d.sizes, 5);
+  EXPECT_EQ(d.eeff_lower_limit, EeffLowerLimit::Pair);
+  EXPECT_EQ(d.r_series.mode, RSeriesMode::Printed);
+  sc.set_from_assignment("closures.r_series=exact");
+  sc.set_from_assignment("closures.eeff_lower_limit=singlet");
+  const ClosureOptions o = closure_options(sc);
+  EXPECT_EQ(o.r_series.mode, RSeriesMode::Exact);
+  EXPECT_EQ(o.eeff_lower_limit, EeffLowerLimit::Singlet);
+  EXPECT_EQ(parse_r_series("terms:7").terms, 7);
+  EXPECT_THROW(parse_r_series("terms:0"), InvalidParameter);
+  EXPECT_THROW(parse_r_series("terms:3x"), InvalidParameter);
+  EXPECT_THROW(parse_r_series("full"), InvalidParameter);
+  EXPECT_THROW(sc.set_from_assignment("closures.r_series=full"), InvalidParameter);
+}
+
+TEST(KineticMaxwellianExchange, OneSizeLunAndThreeQuartersOfIaDrag) {
+  const double theta = 2e-4, n = 5e10, e = 0.7, g0 = 1.2;
+  const IaSpecies s = size_k(1, theta, n);
+  EXPECT_NEAR(maxwellian_energy_exchange(s, s, g0, e), ia_energy_exchange(s, s, g0, e),
+              1e-13 * std::abs(ia_energy_exchange(s, s, g0, e)));
+  IaSpecies b = size_k(3, theta, n);
+  b.T = s.T;
+  EXPECT_NEAR(ia_drag_coefficient(s, b, g0, e) / maxwellian_drag_coefficient(s, b, g0, e), 0.75, 1e-13);
+  // elastic, unequal T: conservative and hot -> cold
+  const IaSpecies c = size_k(3, theta, n);
+  EXPECT_NEAR(maxwellian_energy_exchange(s, c, g0, 1.0) + maxwellian_energy_exchange(c, s, g0, 1.0), 0.0,
+              1e-13 * std::abs(maxwellian_energy_exchange(s, c, g0, 1.0)));
+  EXPECT_GT(maxwellian_energy_exchange(s, c, g0, 1.0), 0.0);  // T_c = 3 T_s
 }

@@ -4,6 +4,7 @@
 
 #include "cli/command.h"
 #include "core/constants.h"
+#include "kinetic/closure_options.h"
 #include "kinetic/iddir_arastoopour.h"
 
 namespace cohbench::cli {
@@ -57,19 +58,7 @@ COHBENCH_EVAL_MODEL(ia, "ia", "Iddir-Arastoopour homogeneous closures g0, F_D co
   const std::size_t S = d.size();
   if (rho.size() != S || eps.size() != S || T.size() != S)
     throw UsageError("eval ia: --d, --rho, --eps and --T must list the same number of sizes");
-  kinetic::RSeriesOptions opt;
-  if (mode == "printed") opt.mode = kinetic::RSeriesMode::Printed;
-  else if (mode == "printed-r1-rule") opt.mode = kinetic::RSeriesMode::PrintedR1Rule;
-  else if (mode == "exact") opt.mode = kinetic::RSeriesMode::Exact;
-  else if (mode.rfind("terms:", 0) == 0) {
-    opt.mode = kinetic::RSeriesMode::Terms;
-    try {
-      opt.terms = std::stoi(mode.substr(6));
-    } catch (const std::exception&) {
-      throw UsageError("--r-series " + mode + ": expected terms:N");
-    }
-  } else
-    throw UsageError("--r-series " + mode + ": must be printed, printed-r1-rule, exact or terms:N");
+  const kinetic::RSeriesOptions opt = kinetic::parse_r_series(mode, "--r-series");
   std::vector<kinetic::IaSpecies> sizes(S);
   for (std::size_t k = 0; k < S; ++k) {
     const double vol = constants::kPi * d[k] * d[k] * d[k] / 6.0;

@@ -22,7 +22,7 @@
 //          is not a pressure; d^3 reproduces Lun et al. 1984); g_ij uses eps_g = 1 - sum_k eps_k;
 //          gradient index typos B_ip, d_ip -> B_ij, d_ij; ln(T_i/T_j) in q_c takes its gradient.
 //   Known limitation: the IA solid–solid drag is 3/4 of the exact two-Maxwellian value at equal
-//          temperatures (ERRATA); no exact variant is implemented here.
+//          temperatures (ERRATA); the exact two-Maxwellian variant is maxwellian_exchange.h.
 //   Units: SI. d [m], m [kg], n [1/m^3], T [J], v [m/s], forces per volume [N/m^3],
 //          N [W/m^3], P [Pa], q [W/m^2].
 #pragma once

@@ -57,4 +57,8 @@ expect_rc 0 "eval ia e = 1 conserves" -- "$CLI" eval ia --d 64e-6,80.6e-6 --rho 
 expect_json_value "$TMP/out" "abs(d['N'][0][1] + d['N'][1][0]) < 1e-12*abs(d['N'][0][1])" "N_ij + N_ji = 0"
 expect_rc 2 "eval ia list lengths" -- "$CLI" eval ia --d 64e-6 --rho 2500,2500 --eps 0.005 --T 1e-14 --e-int 0.9
 expect_rc 2 "eval ia zero T" -- "$CLI" eval ia --d 64e-6 --rho 2500 --eps 0.005 --T 0 --e-int 0.9
+expect_rc 0 "eval ia exact series" -- "$CLI" eval ia --d 64e-6,101.6e-6 --rho 2500,2500 --eps 0.005,0.005 --T 3.4e-14,1.7e-13 --e-int 0.9 --r-series exact --json
+expect_json_value "$TMP/out" "d['r_series'] == 'exact'" "series mode echoed"
+expect_rc 2 "eval ia bad series" -- "$CLI" eval ia --d 64e-6 --rho 2500 --eps 0.005 --T 1e-14 --e-int 0.9 --r-series full
+expect_grep "$TMP/err" "r-series" "message names --r-series"
 finish
