@@ -39,16 +39,17 @@ void run(benchmark::State& st, contact::Integrator in) {
   s.integrator = in;
   s.steps_per_tc = static_cast<int>(st.range(0));
   if (in == contact::Integrator::Adaptive) s.rel_tol = std::pow(10.0, -static_cast<double>(st.range(0)));
-  contact::CollisionResult r;
   long steps = 0;
   for (auto _ : st) {
-    r = contact::simulate_collision(s);
-    steps += r.steps;
-    benchmark::DoNotOptimize(r.restitution);
+    const contact::CollisionResult run_result = contact::simulate_collision(s);
+    steps += run_result.steps;
+    benchmark::DoNotOptimize(run_result);
   }
+  const contact::CollisionResult r = contact::simulate_collision(s);  // the counters' run
   st.SetItemsProcessed(steps);
   st.counters["steps"] = static_cast<double>(r.steps);
   st.counters["force_evals"] = static_cast<double>(r.force_evaluations);
+  st.counters["e"] = r.restitution;
   st.counters["e_err"] = std::abs(r.restitution - reference(coh));
   st.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
