@@ -282,6 +282,11 @@ TEST(ExtractionOutput, TableAndJsonCarryTheContractColumnsAndKeys) {
                         "censored", "v_a_censor"})
     EXPECT_GE(tab.column_index(c), 0) << c;
   EXPECT_EQ(tab.rows.size(), 3u);
+  // figure3_gnuplot reads these 1-based column numbers.
+  EXPECT_EQ(tab.column_index("v_a_crit_m_s"), 2);
+  EXPECT_EQ(tab.column_index("d_coll_m"), 8);
+  EXPECT_EQ(tab.column_index("v_a_censor"), 24);
+  EXPECT_EQ(tab.column_index("d_censor"), 26);
   const Table back = Table::parse(tab.to_csv(), "mem");
   EXPECT_EQ(back.numeric_column("j"), (std::vector<double>{1, 2, 2}));
   EXPECT_FALSE(back.meta_value("commit").empty());

@@ -738,9 +738,10 @@ Json to_json(const ContinuumInputs& x) {
 }
 
 std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
-  // Columns of to_table: 1 i, 2 j, 3-5 v_a (value lo hi), 6-8 v_b, 9-11 d, 26 v_a_censor,
-  // 27 v_b_censor, 28 d_censor.  Censored values are drawn as triangles (down: upper bound, up:
-  // lower bound) without error bars.
+  // Columns of to_table: 1 i, 2 j, 3-5 v_a (value lo hi), 6-8 v_b, 9-11 d, 25 v_a_censor,
+  // 26 v_b_censor, 27 d_censor.  Censored values are drawn as triangles (down: upper bound, up:
+  // lower bound) without error bars; an open-ended bootstrap interval (hi = inf) is drawn up to the
+  // point only.
   std::string s;
   s += "# Figure 3 of Kellogg et al. 2023: continuum inputs per pair with bootstrap CIs (cohbench extract)\n";
   s += "set terminal pngcairo size 1500,480 font ',10'\n";
@@ -752,7 +753,8 @@ std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
   auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale) {
     const std::string v = "($" + std::to_string(c) + "*" + format_number(scale) + ")";
     const std::string l = "($" + std::to_string(c + 1) + "*" + format_number(scale) + ")";
-    const std::string h = "($" + std::to_string(c + 2) + "*" + format_number(scale) + ")";
+    const std::string h = "(strcol(" + std::to_string(c + 2) + ") eq 'inf' ? " + v + " : $" + std::to_string(c + 2) +
+                          "*" + format_number(scale) + ")";
     const std::string fl = std::to_string(cflag);
     s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
     s += "plot '" + csv + "' skip 1 using 0:(ok(" + fl + ") ? " + v + " : NaN):(" + l + "):(" + h +
@@ -760,9 +762,9 @@ std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
     s += "     '' skip 1 using 0:(up(" + fl + ") ? " + v + " : NaN) with points pt 11 ps 1.5 lc rgb '#d62728' title 'upper bound', \\\n";
     s += "     '' skip 1 using 0:(lo(" + fl + ") ? " + v + " : NaN) with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'lower bound'\n";
   };
-  panel("(a) v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 26, 1.0);
-  panel("(b) v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 27, 1.0);
-  panel("(c) d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 28, 1e6);
+  panel("(a) v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0);
+  panel("(b) v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0);
+  panel("(c) d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6);
   s += "unset multiplot\n";
   return s;
 }

@@ -1,0 +1,97 @@
+// V-EXT-002 — DEM elastic gas through the extraction: replicates of an elastic, cohesionless gas
+// (dem::run_gas, e = 1, no shear) are turned into per-replicate statistics and extracted; the
+// collision cylinder diameter d_11 from Eq. (17) inverted (Lebowitz g0 at the measured ε, the
+// extraction's default) must equal the true particle diameter.
+//
+// Run: cohbench verify --filter V-EXT-002 [--quick]
+#include <cmath>
+
+#include "core/table.h"
+#include "core/validate.h"
+#include "dem/gas_runs.h"
+#include "extraction/continuum_inputs.h"
+#include "kinetic/radial_distribution.h"
+#include "verify/registry.h"
+
+using namespace cohbench;
+using namespace cohbench::verify;
+
+namespace {
+constexpr double kSigmas = 3.0;                 // statistical acceptance from the bootstrap CI
+constexpr double kSoftnessAllowance = 0.003;    // soft-sphere effective-diameter shift (V-LE-002 README)
+}  // namespace
+
+COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas gives d_11 = true diameter") {
+  CaseResult res;
+  const bool quick = ctx.depth == Depth::Quick;
+  const int replicates = quick ? 3 : ctx.depth == Depth::Default ? 5 : 10;
+  std::vector<extraction::ReplicateStats> reps;
+  dem::GasRunSpec spec;
+  spec.particles = quick ? 200 : 471;
+  spec.restitution = 1.0;
+  spec.theta0_m2_s2 = 1e-2;
+  spec.duration_s = quick ? 0.004 : 0.02;
+  spec.samples = 100;
+  spec.threads = ctx.threads;
+  double box_volume = 0;
+  for (int k = 0; k < replicates; ++k) {
+    spec.seed = ctx.seed + static_cast<std::uint64_t>(k);
+    const dem::GasRunResult run = dem::run_gas(spec, nullptr);
+    // 1. The run as a one-interval, one-size replicate (what `cohbench shear` writes for S = 1).
+    extraction::ReplicateStats r;
+    r.source = "run_gas seed " + std::to_string(spec.seed);
+    r.seed = spec.seed;
+    r.replicate = k;
+    r.sizes = 1;
+    r.particles = spec.particles;
+    box_volume = std::pow(run.box_length_m, 3);
+    r.box_volume_m3 = box_volume;
+    r.particle_diameter_m = spec.diameter_m;
+    r.particle_mass_kg = spec.density_kg_m3 * M_PI * std::pow(spec.diameter_m, 3) / 6.0;
+    extraction::IntervalStats iv;
+    iv.sampled_time_s = spec.duration_s;
+    iv.exposure_m3_s = spec.duration_s * box_volume;
+    iv.theta_particle_m2_s2 = run.mean_theta_m2_s2;
+    iv.theta_by_size_m2_s2 = {run.mean_theta_m2_s2};
+    iv.number_density_m3 = {run.number_density_m3};
+    extraction::PairCounts c;
+    c.collisions = run.collisions_total;
+    c.rebounds = run.collisions_total;  // elastic, cohesionless: every collision rebounds
+    iv.pairs = {c};
+    r.intervals.push_back(iv);
+    reps.push_back(std::move(r));
+    report_progress(ctx.progress, (k + 1.0) / replicates, "V-EXT-002 gas replicates");
+  }
+  extraction::ExtractionParams p;
+  p.bootstrap_resamples = 1000;
+  p.seed = ctx.seed;
+  const auto x = extraction::extract_continuum_inputs(reps, p);
+  const auto& d = x.pairs[0].d_coll_m;
+  // Lebowitz (Percus-Yevick) g0 vs Carnahan-Starling (the accurate hard-sphere value) at the
+  // gas's eps: d scales as g0^{-1/2}, so the PY reading shifts d by this known amount.
+  const double phi = spec.solids_fraction;
+  const double g_py = kinetic::lebowitz_g0({spec.diameter_m}, {phi}, 0, 0);
+  const double shift = std::abs(std::sqrt(kinetic::carnahan_starling_g0(phi) / g_py) - 1.0);
+  const double half_ci = 0.5 * (d.hi - d.lo) / d.value;  // ~1.96 sigma, relative
+  const double tol = kSigmas * half_ci / 1.96 + kSoftnessAllowance + shift;
+  res.add(check_rel("d_11 from the extraction [m]", d.value, spec.diameter_m, tol, 0.0,
+                    "3 sigma (bootstrap) + 0.3% soft-sphere shift + PY-vs-CS g0 shift " + format_number(shift)));
+  res.add(check_true("v_a and v_b flagged (no agglomeration, no breakage)",
+                     x.pairs[0].v_a_crit_m_s.censor == extraction::Censor::UpperBound &&
+                         x.pairs[0].v_b_crit_m_s.censor == extraction::Censor::LowerBound,
+                     "censored cells are reported as bounds"));
+  Table t;
+  t.stamp_provenance("cohbench verify --filter V-EXT-002");
+  t.add_column("replicate", "-");
+  t.add_column("collisions", "-");
+  t.add_column("theta_m2_s2", "m^2/s^2");
+  for (const auto& r : reps) t.add_row({static_cast<double>(r.replicate), r.intervals[0].pairs[0].collisions,
+                                        r.intervals[0].theta_particle_m2_s2});
+  t.set_meta("d_11_m", format_number(d.value) + " [" + format_number(d.lo) + ", " + format_number(d.hi) + "]");
+  t.write(ctx.out_dir / "V-EXT-002.csv");
+  res.csv_files.push_back(ctx.out_dir / "V-EXT-002.csv");
+  res.notes.push_back("d_11/d = " + format_number(d.value / spec.diameter_m) + ", 95% CI [" +
+                      format_number(d.lo / spec.diameter_m) + ", " + format_number(d.hi / spec.diameter_m) + "], g0 PY " +
+                      format_number(g_py));
+  return res;
+}
