@@ -29,6 +29,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(COHBENCH_WERROR)
   add_compile_options(-Werror)
 endif()
+# GCC 12 at -O2/-O3 reports -Wrestrict falsely inside libstdc++ for std::string concatenation
+# (GCC bugs 105329 and 105651, fixed in GCC 13). The warning points into <bits/char_traits.h>, not
+# at our code, so it is switched off for that compiler only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(COHBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
