@@ -56,7 +56,7 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       "time). `--resume DIR` continues a killed run from its checkpoint and reproduces the uninterrupted run\n"
       "bit for bit. The summary temperature is the particle theta averaged over the second half of the\n"
       "last shear interval (of the run for a constant --rate), stderr from block averages.\n"
-      "--quick: 64 particles, one oscillation of 2 x 4 ms (seconds of CPU).",
+      "--quick: 64 particles, one oscillation of 2 x 2 ms (seconds of CPU).",
       f, kOptAll);
   int replicate = 0;
   long long oscillations = -1;
@@ -100,10 +100,10 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
         if (!user_set(f, key)) sc.set(key, v, "--quick");
       };
       quick("dem.particles", std::int64_t{64});
-      quick("shear.durations", std::vector<double>(sc.reals("shear.rates").size(), 0.004));
+      quick("shear.durations", std::vector<double>(sc.reals("shear.rates").size(), 0.002));
       quick("shear.oscillations", std::int64_t{1});
       quick("shear.output_interval", 1e-4);
-      quick("shear.checkpoint_interval", 2e-3);
+      quick("shear.checkpoint_interval", 1e-3);
     }
     if (rate >= 0) {
       sc.set("shear.rates", std::vector<double>{rate}, "--rate");

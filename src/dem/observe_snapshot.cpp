@@ -7,18 +7,17 @@
 #include <map>
 #include <string>
 
+#include <Eigen/Dense>
+
 #include "core/error.h"
+#include "dem/system.h"
 
 namespace cohbench::dem {
 
 Vec3 le_minimum_image(const Vec3& ra, const Vec3& rb, double L, double offset, int* ky_out) {
-  Vec3 d{ra[0] - rb[0], ra[1] - rb[1], ra[2] - rb[2]};
-  const double ky = std::nearbyint(d[1] / L);
-  d[0] -= ky * offset;  // the y-image of a at y - ky L sits at x - ky*offset
-  d[1] -= ky * L;
-  d[0] -= L * std::nearbyint(d[0] / L);
-  d[2] -= L * std::nearbyint(d[2] / L);
-  if (ky_out != nullptr) *ky_out = static_cast<int>(ky);
+  int shift = 0;  // the engine's one implementation (src/dem/system.h): shift of rb's image in y
+  const Vec3 d = minimum_image(ra, rb, L, offset, shift);
+  if (ky_out != nullptr) *ky_out = shift;
   return d;
 }
 
@@ -125,6 +124,34 @@ void particle_temperature(const Snapshot& s, double& theta, double& T) {
   T = n > 0 ? sum_mc2 / (3.0 * static_cast<double>(n)) : 0.0;     // T = <m C·C>/3
 }
 
+void fitted_profile_temperature(const Snapshot& s, double& a, double& b, double& theta) {
+  const auto n = static_cast<Eigen::Index>(s.size());
+  a = b = theta = 0;
+  if (n < 3) return;
+  Eigen::MatrixXd A(n, 2);
+  Eigen::VectorXd vx(n);
+  double my = 0, mz = 0;
+  for (Eigen::Index p = 0; p < n; ++p) {
+    A(p, 0) = 1.0;
+    A(p, 1) = s.position_m[p][1] - 0.5 * s.box_length_m;
+    vx(p) = s.velocity_m_s[p][0];
+    my += s.velocity_m_s[p][1];
+    mz += s.velocity_m_s[p][2];
+  }
+  my /= static_cast<double>(n);
+  mz /= static_cast<double>(n);
+  const Eigen::Vector2d c = A.colPivHouseholderQr().solve(vx);  // least squares
+  a = c(0);
+  b = c(1);
+  double sum = 0;
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const double cx = vx(p) - a - b * A(p, 1);
+    const double cy = s.velocity_m_s[p][1] - my, cz = s.velocity_m_s[p][2] - mz;
+    sum += cx * cx + cy * cy + cz * cz;
+  }
+  theta = sum / (3.0 * static_cast<double>(n));
+}
+
 std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg) {
   const std::size_t n = s.size();
   const double L = s.box_length_m;
@@ -187,6 +214,8 @@ std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Ag
 Temperatures measure_temperatures(const Snapshot& s, const Agglomerates& agg, int max_size) {
   Temperatures t;
   particle_temperature(s, t.theta_particle_m2_s2, t.T_particle_J);
+  double a_fit = 0;
+  fitted_profile_temperature(s, a_fit, t.fitted_shear_rate_s, t.theta_fit_m2_s2);
   const auto S = static_cast<std::size_t>(max_size);
   t.theta_by_size_m2_s2.assign(S, 0.0);
   t.T_by_size_J.assign(S, 0.0);

@@ -49,8 +49,8 @@ inline double streaming_velocity_x(double shear_rate_s, double box_length_m, dou
   return shear_rate_s * (y_m - 0.5 * box_length_m);
 }
 
-/// Lees–Edwards minimum-image displacement r_a − r_b [m] (convention in the model card).
-/// Also returns the y image index k_y that was removed (r_a seen from r_b lies k_y boxes up).
+/// Lees–Edwards minimum-image displacement r_a − r_b [m] (convention in the model card); calls the
+/// engine's dem::minimum_image (one implementation). k_y: the y image shift of r_b (box units).
 Vec3 le_minimum_image(const Vec3& ra, const Vec3& rb, double box_length_m, double offset_m, int* ky_out = nullptr);
 
 /// Disjoint-set forest (union by size, path halving). Element ids 0..n-1.
@@ -110,7 +110,16 @@ struct Temperatures {
   std::vector<double> T_by_size_J;
   std::vector<std::size_t> count_by_size;
   std::size_t particles_above_S = 0;  ///< particles in agglomerates larger than S
+  /// θ about the *measured* profile: u_x(y) = a + b (y − L/2) fitted by least squares to the
+  /// particles' v_x, mean v_y and v_z removed [m²/s²]; b is the measured shear rate [1/s]. Equal to
+  /// θ about the imposed profile in steady shear; differs in the transient after a rate step.
+  double theta_fit_m2_s2 = 0;
+  double fitted_shear_rate_s = 0;
 };
+
+/// Least-squares linear streaming profile u_x = a + b (y − L/2) of the particles' x velocities
+/// (Eigen QR), and θ about it (mean y and z velocities removed) [m/s], [1/s], [m²/s²].
+void fitted_profile_temperature(const Snapshot& s, double& a_m_s, double& b_1_s, double& theta_m2_s2);
 
 /// Particle-level θ and T about the streaming profile [m²/s²], [J].
 void particle_temperature(const Snapshot& s, double& theta_m2_s2, double& T_J);

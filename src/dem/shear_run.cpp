@@ -126,6 +126,8 @@ class ShearRun {
     series_.add_column("shear_rate_1_s", "1/s");
     series_.add_column("theta_m2_s2", "m^2/s^2");
     series_.add_column("T_J", "J");
+    series_.add_column("theta_fit_m2_s2", "m^2/s^2");
+    series_.add_column("fitted_shear_rate_1_s", "1/s");
     series_.add_column("agglomerates", "-");
     series_.add_column("largest_size", "-");
     for (int i = 1; i <= plan_.max_size; ++i) series_.add_column("n_" + std::to_string(i), "-");
@@ -194,6 +196,7 @@ class ShearRun {
     }
     if (samples_ % plan_.output_every == 0) {
       std::vector<double> row = {s.time_s, s.shear_rate_s, temps.theta_particle_m2_s2, temps.T_particle_J,
+                                 temps.theta_fit_m2_s2, temps.fitted_shear_rate_s,
                                  static_cast<double>(agg.count())};
       std::size_t largest = 0;
       for (const auto& m : agg.members) largest = std::max(largest, m.size());
