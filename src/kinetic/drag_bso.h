@@ -29,7 +29,7 @@ const char* to_string(BsoBranch b);
 struct BsoDrag {
   double F = 0;              ///< dimensionless drag (Stokes = 1)
   double F0 = 0, F1 = 0, F2 = 0, F3 = 0;
-  double w = 0;              ///< blending weight exp(-10 (0.4 - phi)/phi)
+  double w = 0;              ///< exp(-10 (0.4 - phi)/phi), the formula value; it blends F0, F2 only for phi < 0.4
   double re_transition = 0;  ///< Re_t1 (phi <= 0.01) or Re_t2 (phi > 0.01)
   bool has_f0_f1 = false;
   BsoBranch branch = BsoBranch::DiluteLow;
