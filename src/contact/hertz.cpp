@@ -71,7 +71,7 @@ HertzPair make_hertz_pair(const Body& a, const Body& b, double restitution, Damp
 
 double hertz_max_overlap(const HertzPair& p, double impact_speed) {
   require_in_range("impact_speed", impact_speed, Range::positive(), "m/s");
-  // Energy balance 1/2 m v^2 = (2/5) k delta_max^{5/2}.  [Johnson1985, Eq. (11.24)]
+  // Energy balance 1/2 m v^2 = (2/5) k delta_max^{5/2}.  [Johnson1985, Sec. 11.4]
   return std::pow(1.25 * p.m_eff * impact_speed * impact_speed / p.k_hertz, 0.4);
 }
 
@@ -81,7 +81,7 @@ double hertz_contact_time_prefactor() {
 }
 
 double hertz_contact_time(const HertzPair& p, double impact_speed) {
-  return hertz_contact_time_prefactor() * hertz_max_overlap(p, impact_speed) / impact_speed;  // [Johnson1985, Eq. (11.25)]
+  return hertz_contact_time_prefactor() * hertz_max_overlap(p, impact_speed) / impact_speed;  // [Johnson1985, Sec. 11.4]
 }
 
 ContactParams contact_params(const scene::Scene& s) {

@@ -114,10 +114,10 @@ struct HertzPair {
 HertzPair make_hertz_pair(const Body& a, const Body& b, double restitution, DampingForce mode);
 
 /// Undamped Hertz impact: maximum overlap δ_max = (15 m_eff v² / (16 E_eff √R_eff))^{2/5} [m]
-/// for a head-on impact at relative normal speed v [m/s] > 0.  [Johnson1985, Eq. (11.24)]
+/// for a head-on impact at relative normal speed v [m/s] > 0.  [Johnson1985, Sec. 11.4]
 double hertz_max_overlap(const HertzPair& p, double impact_speed);
 /// Undamped Hertz contact duration t_c = 2 I δ_max / v, I = ∫₀¹ (1 − x^{5/2})^{-1/2} dx
-/// = √π Γ(7/5)/Γ(9/10) = 1.4716..., so t_c = 2.9432 δ_max/v [s].  [Johnson1985, Eq. (11.25)]
+/// = √π Γ(7/5)/Γ(9/10) = 1.4716..., so t_c = 2.9432 δ_max/v [s].  [Johnson1985, Sec. 11.4]
 /// (derivation in docs/theory-contact.md)
 double hertz_contact_time(const HertzPair& p, double impact_speed);
 /// The prefactor 2 I = 2√π Γ(7/5)/Γ(9/10) of t_c = (2 I) δ_max / v (computed with std::tgamma).
