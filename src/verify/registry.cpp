@@ -101,6 +101,10 @@ const Check* CaseResult::worst() const {
 }
 
 bool register_case(Case c) {
+  // __FILE__ may be relative to the build directory (Ninja with a build tree inside the source
+  // tree gives "../../verification/..."): anchor the case folder at the source directory.
+  const auto pos = c.source_dir.rfind("verification/");
+  if (pos != std::string::npos) c.source_dir = std::string(COHBENCH_SOURCE_DIR) + "/" + c.source_dir.substr(pos);
   std::lock_guard<std::mutex> lock(storage_mutex());
   for (const auto& e : storage())
     if (e.id == c.id) throw std::logic_error("verification case registered twice: " + c.id);
