@@ -73,7 +73,7 @@ std::string figure4_script(int S) {
        "set output 'figure4_continuum.png'\n"
        "set datafile separator ','\n"
        "set datafile commentschars '#'\n"
-       "set key autotitle columnhead outside right\n"
+       "set key autotitle columnhead noenhanced outside right\n"
        "set multiplot layout 1,2\n"
        "set title '(a) fraction of particles in each size'\n"
        "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel '{/Symbol f}_i'\nset logscale y\n";
@@ -108,7 +108,7 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (inputs.empty()) throw UsageError("riser-continuum needs --inputs TABLE (e.g. reference-data/sample-continuum-inputs.csv)");
-  if (sweep == vm.count("eps-s") > 0) throw UsageError("riser-continuum needs exactly one of --eps-s X or --sweep");
+  if (sweep == (vm.count("eps-s") > 0)) throw UsageError("riser-continuum needs exactly one of --eps-s X or --sweep");
   scene::Scene sc = load_scene(f, scene::kRiserScene);
   if (!sweep) {
     require_in_range("--eps-s", eps, Range::open(0.0, 0.64));

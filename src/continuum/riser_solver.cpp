@@ -7,6 +7,8 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <limits>
+#include <exception>
+#include <string>
 
 #include "core/error.h"
 #include "core/validate.h"
@@ -242,14 +244,30 @@ RiserResult solve_steady(const RiserRhs& rhs, ProgressSink* progress) {
 
 std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
                                      const std::vector<double>& eps_values, ProgressSink* progress) {
-  std::vector<RiserResult> out;
-  for (std::size_t k = 0; k < eps_values.size(); ++k) {
-    RiserParams p = params;
-    p.eps_s = eps_values[k];
-    const RiserRhs rhs(p, inputs);
-    out.push_back(solve_steady(rhs, nullptr));
-    report_progress(progress, static_cast<double>(k + 1) / static_cast<double>(eps_values.size()), "riser sweep");
+  // The runs are independent: one per thread where OpenMP is available (results in input order).
+  const long n = static_cast<long>(eps_values.size());
+  std::vector<RiserResult> out(eps_values.size());
+  std::vector<std::exception_ptr> errors(eps_values.size());
+  long done = 0;
+#if defined(COHBENCH_HAVE_OPENMP)
+#pragma omp parallel for schedule(dynamic, 1)
+#endif
+  for (long k = 0; k < n; ++k) {
+    try {
+      RiserParams p = params;
+      p.eps_s = eps_values[static_cast<std::size_t>(k)];
+      const RiserRhs rhs(p, inputs);
+      out[static_cast<std::size_t>(k)] = solve_steady(rhs, nullptr);
+    } catch (...) {
+      errors[static_cast<std::size_t>(k)] = std::current_exception();
+    }
+#if defined(COHBENCH_HAVE_OPENMP)
+#pragma omp critical(cohbench_riser_progress)
+#endif
+    report_progress(progress, static_cast<double>(++done) / static_cast<double>(n), "riser sweep");
   }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);  // the first failing eps_s, with its own type
   return out;
 }
 

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# CLI contract of `cohbench riser-continuum`: JSON keys, exit codes. Args: CLI SOURCE_DIR
+set -u
+cli="$1"; src="$2"; fail=0
+inputs="$src/reference-data/sample-continuum-inputs.csv"
+out=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --json) || { echo "run failed"; exit 1; }
+for k in eps_s phi entrainment_kg_m2_s total_entrainment_kg_m2_s theta_m2_s2 u_m_s u_gas_m_s steady_residual \
+         mass_conservation_error time_to_steady_s; do
+  echo "$out" | python3 -c "import json,sys; d=json.load(sys.stdin); assert '$k' in d, '$k'" || { echo "missing key $k"; fail=1; }
+done
+echo "$out" | python3 -c "
+import json,sys; d=json.load(sys.stdin)
+assert len(d['phi']) == 5 and abs(sum(d['phi']) - 1) < 1e-12, d['phi']
+assert abs(d['u_gas_m_s'] - 0.515) < 1e-12
+assert abs(sum(d['entrainment_kg_m2_s']) - d['total_entrainment_kg_m2_s']) < 1e-9
+assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
+" || { echo "contract values wrong"; fail=1; }
+"$cli" riser-continuum --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "missing --inputs must exit 2"; fail=1; }
+"$cli" riser-continuum --inputs "$inputs" --eps-s 0.9 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "eps 0.9 must exit 2"; fail=1; }
+"$cli" riser-continuum --inputs "$inputs" --eps-s 0.01 --sweep >/dev/null 2>&1; [ $? -eq 2 ] || { echo "both modes must exit 2"; fail=1; }
+"$cli" riser-continuum --inputs /nonexistent.csv --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "bad file must exit 2"; fail=1; }
+exit $fail
