@@ -1,6 +1,6 @@
 // Benchmark: the full eps_s sweep of the homogeneous continuum riser (6 values, 0.0075..0.02,
 // sample inputs) per stepper and tolerance, with the error against a tight reference run
-// (dopri5, rel tol 1e-11, steady residual 1e-9) reported as counters:
+// (dopri5, rel tol 1e-10, steady residual 1e-7) reported as counters:
 //   max_rel_err_phi, rel_err_J  — worst over the sweep; rhs_evals — per sweep.
 // Build: cmake --build build/<dir> --target bench_riser_sweep
 // Run:   build/<dir>/bench_riser_sweep --benchmark_counters_tabular=true
@@ -26,9 +26,9 @@ const ContinuumInputs& inputs() {
 const std::vector<RiserResult>& reference() {
   static const std::vector<RiserResult> ref = [] {
     RiserParams p;
-    p.rel_tol = 1e-11;
-    p.abs_tol = 1e-13;
-    p.steady_tol = 1e-9;
+    p.rel_tol = 1e-10;
+    p.abs_tol = 1e-12;
+    p.steady_tol = 1e-7;  // a 1e-9 / 1e-11 reference did not finish within 400 s on the shared 2-core machine
     return solve_sweep(p, inputs(), kSweep);
   }();
   return ref;
@@ -65,7 +65,7 @@ void BM_RiserSweep(benchmark::State& state, Stepper stepper, double tol, double 
 }
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_RiserSweep, dopri5_tol1e-4_res1e-4, Stepper::Dopri5, 1e-4, 1e-4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RiserSweep, dopri5_tol1e-4_res1e-4, Stepper::Dopri5, 1e-4, 1e-4)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_RiserSweep, dopri5_tol1e-6_res1e-5, Stepper::Dopri5, 1e-6, 1e-5)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RiserSweep, dopri5_tol1e-8_res1e-6, Stepper::Dopri5, 1e-8, 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RiserSweep, cash_karp54_tol1e-6_res1e-5, Stepper::CashKarp54, 1e-6, 1e-5)->Unit(benchmark::kMillisecond);

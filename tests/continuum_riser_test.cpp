@@ -104,9 +104,12 @@ TEST(ContinuumRiser, ForcesBalanceAndBirthsConserveMomentumAndMass) {
   // births/deaths and solid drag exchange momentum in pairs
   EXPECT_NEAR(terms.birth_momentum.sum() / terms.birth_momentum.cwiseAbs().sum(), 0.0, 1e-12);
   EXPECT_NEAR(terms.solid_drag.sum() / terms.solid_drag.cwiseAbs().sum(), 0.0, 1e-12);
-  // drag generation equals the mean kinetic energy the solid drag removes
+  // drag generation equals the mean kinetic energy the solid drag removes (identity in the
+  // model's own primitives, which differ from u by the O(w/phi) empty-size regularisation)
+  const Eigen::VectorXd uq = rhs.primitives(z.data()).u;
+  EXPECT_NEAR((uq - u).cwiseAbs().maxCoeff(), 0.0, 1e-10);
   double mean_loss = 0;
-  for (int k = 0; k < 5; ++k) mean_loss -= u(k) * terms.solid_drag(k);
+  for (int k = 0; k < 5; ++k) mean_loss -= uq(k) * terms.solid_drag(k);
   EXPECT_NEAR(terms.generation.sum(), mean_loss, 1e-12 * std::abs(mean_loss));
   EXPECT_GT(terms.generation.sum(), 0.0);
 }
