@@ -141,13 +141,15 @@ TEST(DemEngineDynamics, MomentumConservedAndListCorrectUnderShear) {
 }
 
 TEST(DemEngineDynamics, BitwiseIdenticalAcrossThreadCounts) {
-  const double l = 10.0 * kD;
+  // N above kParallelMinParticles (1024), so that the loops really run on several threads.
+  const double l = 16.0 * kD;
+  const auto ps = random_overlapping(1100, l, 11, 200.0, true);
   std::vector<DemState> states;
   for (int t : {1, 2, 3}) {
     DemConfig c = with_cohesion(base_config(l, 200.0));
     c.threads = t;
-    DemSystem sys(c, random_overlapping(200, l, 11, 200.0, true));
-    sys.run(2000);
+    DemSystem sys(c, ps);
+    sys.run(400);
     states.push_back(sys.state());
   }
   for (std::size_t k = 1; k < states.size(); ++k) {
