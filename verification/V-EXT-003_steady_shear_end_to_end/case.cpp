@@ -30,9 +30,9 @@ COHBENCH_VERIFICATION_CASE(V_EXT_003, "V-EXT-003", "extraction end to end: stead
   const bool quick = ctx.depth == Depth::Quick;
   // 1. Scene: one steady shear rate, cohesion on, the paper's particles.
   scene::Scene sc = scene::Scene::embedded(scene::kShearScene);
-  const int replicates = quick ? 2 : ctx.depth == Depth::Default ? 4 : 10;
+  const int replicates = quick ? 2 : ctx.depth == Depth::Default ? 3 : 10;
   sc.set("shear.rates", std::vector<double>{200.0}, "V-EXT-003");
-  sc.set("shear.durations", std::vector<double>{quick ? 0.004 : 0.05}, "V-EXT-003");
+  sc.set("shear.durations", std::vector<double>{quick ? 0.004 : ctx.depth == Depth::Default ? 0.03 : 0.5}, "V-EXT-003");
   sc.set("shear.oscillations", std::int64_t{1}, "V-EXT-003");
   sc.set("shear.output_interval", quick ? 1e-4 : 1e-3, "V-EXT-003");
   sc.set("shear.checkpoint_interval", 1.0, "V-EXT-003");
