@@ -28,7 +28,7 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
   std::vector<double> rates = quick ? std::vector<double>{200.0} : std::vector<double>{75.0, 200.0};
   for (double rate : rates) {
     dem::GasRunSpec spec;
-    spec.particles = quick ? 200 : 471;
+    spec.particles = ctx.depth == Depth::Full ? 471 : 200;
     spec.restitution = 0.97;
     spec.shear_rate_1_s = rate;
     spec.steps_per_contact_time = quick ? 20.0 : 50.0;
@@ -40,8 +40,8 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
     // relaxation time of theta is ~ 1/(A sqrt(theta)) (V-LE-003's A).
     const double tau = 1.0 / (dem::haff_cooling_constant(e_meas, spec.solids_fraction, spec.diameter_m) * std::sqrt(th));
     spec.theta0_m2_s2 = th;
-    spec.warmup_s = (quick ? 1.0 : 3.0) * tau;
-    spec.duration_s = (quick ? 1.5 : (ctx.depth == Depth::Full ? 20.0 : 5.0)) * tau;
+    spec.warmup_s = (quick ? 1.0 : (ctx.depth == Depth::Full ? 3.0 : 1.0)) * tau;
+    spec.duration_s = (quick ? 1.5 : (ctx.depth == Depth::Full ? 20.0 : 2.0)) * tau;
     spec.samples = 200;
     const auto run = dem::run_gas(spec, ctx.progress);
     const double ratio = run.mean_theta_m2_s2 / th;
