@@ -14,6 +14,7 @@
 #include "core/rng.h"
 #include "core/validate.h"
 #include "cohesion/capillary_bridge.h"
+#include "cohesion/capillary_surrogates.h"
 #include "dem/pair_law.h"
 #include "scene/scene.h"
 
@@ -814,7 +815,16 @@ void attach_cohesion(DemConfig& c, const scene::Scene& s) {
     c.cohesion = false;
     return;
   }
-  c.cohesion_force_n = [bridge](double gap_m) { return bridge->force(gap_m); };  // Eqs. (2), (3)
+  // The law the scene selects (cohesion.surrogate: exact | polynomial5 | sqrt-chebyshev); the
+  // engine tabulates it once (cohesion_table_points) for the pair loop.
+  const auto table = std::make_shared<const cohesion::CapillaryForceTable>(cohesion::CapillaryForceTable::from_scene(s));
+  if (!table->enabled()) {
+    c.cohesion = false;
+    return;
+  }
+  c.min_separation_m = table->min_separation();
+  c.rupture_distance_m = table->rupture_distance();
+  c.cohesion_force_n = [table](double gap_m) { return table->force(gap_m); };  // Eqs. (2), (3) via the surrogate
 }
 }  // namespace
 
