@@ -75,7 +75,8 @@ void write_checks_csv(const Outcome& o, const fs::path& dir) {
   t.write(dir / "checks.csv");
 }
 
-std::string run_plot(const Outcome& o, const fs::path& case_out) {
+std::string run_plot(const Outcome& o, const fs::path& case_out_rel) {
+  const fs::path case_out = fs::absolute(case_out_rel);
   const fs::path script = fs::path(o.c.source_dir) / "plot.gp";
   if (!fs::exists(script)) return "";
   const fs::path png = case_out / (o.c.id + ".png");
