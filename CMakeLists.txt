@@ -142,6 +142,7 @@ endforeach()
 
 # CLI contract tests: exit codes and JSON keys (label "cli")
 file(GLOB CLI_TEST_SCRIPTS CONFIGURE_DEPENDS tests/cli/*.sh)
+list(FILTER CLI_TEST_SCRIPTS EXCLUDE REGEX "/lib\\.sh$")  # shared helpers, not a test
 foreach(script ${CLI_TEST_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:cohbench_cli> ${CMAKE_SOURCE_DIR})
