@@ -38,6 +38,9 @@ endif()
 if(COHBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC documents that -fsanitize=address can cause false -Wmaybe-uninitialized warnings; GCC 12
+  # emits them inside libstdc++'s <regex> (GCC PR 105562). Kept as warnings, not errors, here only.
+  add_compile_options(-Wno-error=maybe-uninitialized)
 endif()
 
 # ---- dependencies (Debian 12 packages; ./cohbench installs them) ----------
