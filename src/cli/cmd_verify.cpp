@@ -231,16 +231,16 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
                     {"report", (out / "report.md").string()}});
   } else {
     std::cout << std::left << std::setw(11) << "id" << std::setw(46) << "what is checked" << std::setw(11) << "measured"
-              << std::setw(11) << "reference" << std::setw(11) << "error" << std::setw(18) << "tol/order" << std::setw(9)
+              << std::setw(11) << "reference" << std::setw(14) << "error" << std::setw(18) << "tol/order" << std::setw(9)
               << "time[s]" << "result\n";
     for (const auto& o : outcomes) {
       const verify::Check* w = o.result.worst();
       std::cout << std::setw(11) << o.c.id << std::setw(46) << shorten(o.c.title, 45);
       if (!o.error.empty() || w == nullptr)
-        std::cout << std::setw(11) << (o.error.empty() ? "no checks" : "exception") << std::setw(11) << "-" << std::setw(11)
+        std::cout << std::setw(11) << (o.error.empty() ? "no checks" : "exception") << std::setw(11) << "-" << std::setw(14)
                   << "-" << std::setw(18) << "-";
       else
-        std::cout << std::setw(11) << fmt(w->measured) << std::setw(11) << fmt(w->reference) << std::setw(11)
+        std::cout << std::setw(11) << fmt(w->measured) << std::setw(11) << fmt(w->reference) << std::setw(14)
                   << error_text(*w) << std::setw(18) << tol_text(*w);
       std::cout << std::setw(9) << fmt(o.seconds) << (o.passed() ? "PASS" : "FAIL") << "\n";
       if (!o.error.empty()) std::cout << "    exception: " << o.error << "\n";
