@@ -66,20 +66,24 @@ if(NOT OpenMP_CXX_FOUND)
   add_compile_options(-Wno-unknown-pragmas)  # serial build: `#pragma omp` lines are inert by design
 endif()
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE COHBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT COHBENCH_GIT_COMMIT)
-  set(COHBENCH_GIT_COMMIT "unknown")
-endif()
+# The commit that provenance lines and `--version` report is written at build time into one
+# generated source (build_commit()), so it is never stale after a commit and a commit recompiles
+# one file, not every translation unit (which a -D definition would).
+set(COHBENCH_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(cohbench_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${COHBENCH_COMMIT_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_commit.cmake
+  BYPRODUCTS ${COHBENCH_COMMIT_SOURCE}
+  COMMENT "Checking the git commit" VERBATIM)
 
 # ---- fuzz-only build (clang + libFuzzer) ----------------------------------
 if(COHBENCH_FUZZ)
   file(GLOB FUZZ_LIB_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/scene/*.cpp)
-  add_executable(fuzz_scene fuzz/fuzz_scene.cpp ${FUZZ_LIB_SOURCES})
+  add_executable(fuzz_scene fuzz/fuzz_scene.cpp ${FUZZ_LIB_SOURCES} ${COHBENCH_COMMIT_SOURCE})
+  add_dependencies(fuzz_scene cohbench_commit)
   target_include_directories(fuzz_scene PRIVATE src)
   target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_compile_definitions(fuzz_scene PRIVATE COHBENCH_GIT_COMMIT="${COHBENCH_GIT_COMMIT}")
   target_link_libraries(fuzz_scene PRIVATE nlohmann_json::nlohmann_json toml11::toml11)
   return()
 endif()
@@ -87,11 +91,11 @@ endif()
 # ---- the library ----------------------------------------------------------
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(cohbench_lib STATIC ${LIB_SOURCES})
+add_library(cohbench_lib STATIC ${LIB_SOURCES} ${COHBENCH_COMMIT_SOURCE})
+add_dependencies(cohbench_lib cohbench_commit)
 set_target_properties(cohbench_lib PROPERTIES OUTPUT_NAME cohbench)
 target_include_directories(cohbench_lib PUBLIC src)
 target_compile_definitions(cohbench_lib PUBLIC
-  COHBENCH_GIT_COMMIT="${COHBENCH_GIT_COMMIT}"
   COHBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(cohbench_lib PUBLIC Eigen3::Eigen GSL::gsl Boost::headers
                       nlohmann_json::nlohmann_json toml11::toml11)

@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/table.h"
 
 namespace {
 
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (name == "--version") {
-    std::cout << "cohbench 0.1.0 (commit " << COHBENCH_GIT_COMMIT << ")\n";
+    std::cout << "cohbench 0.1.0 (commit " << cohbench::build_commit() << ")\n";
     return kExitOk;
   }
   const Command* cmd = nullptr;

@@ -197,14 +197,6 @@ std::string utc_timestamp() {
   return buf;
 }
 
-std::string build_commit() {
-#ifdef COHBENCH_GIT_COMMIT
-  return COHBENCH_GIT_COMMIT;
-#else
-  return "unknown";
-#endif
-}
-
 CompareResult compare_tables(const Table& cand, const Table& ref) {
   CompareResult res;
   for (const auto& c : ref.columns)

@@ -53,7 +53,8 @@ struct Table {
 
 /// Current UTC time as ISO-8601 ("2026-12-13T11:30:00Z").
 std::string utc_timestamp();
-/// The git commit the binary was built from (configure-time), "unknown" outside a checkout.
+/// The git commit the binary was built from (written at build time by cmake/write_commit.cmake;
+/// "-dirty" when tracked files differ from it, "unknown" outside a checkout).
 std::string build_commit();
 
 // ---- comparison (`cohbench compare`) -------------------------------------
