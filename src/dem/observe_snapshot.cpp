@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 
 #include <Eigen/Dense>
@@ -46,27 +45,35 @@ bool UnionFind::unite(std::uint32_t a, std::uint32_t b) {
 }
 
 Agglomerates find_agglomerates(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds) {
-  UnionFind uf(n);
+  Agglomerates a;
+  UnionFind uf;
+  find_agglomerates(n, bonds, a, uf);
+  return a;
+}
+
+void find_agglomerates(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
+                       Agglomerates& a, UnionFind& uf) {
+  uf.reset(n);
   for (const auto& [p, q] : bonds) {
     if (p >= n || q >= n)
       throw InvalidParameter("bond (" + std::to_string(p) + ", " + std::to_string(q) +
                              "): particle index must be < " + std::to_string(n));
     uf.unite(p, q);
   }
-  Agglomerates a;
+  // Two passes so that `a`'s member lists keep their storage from sample to sample (no per-sample
+  // allocation of one vector per agglomerate, which dominated the observer's cost).
   a.component.assign(n, 0);
   constexpr std::uint32_t kUnset = 0xffffffffu;
   std::vector<std::uint32_t> root_to_comp(n, kUnset);
+  std::uint32_t count = 0;
   for (std::uint32_t p = 0; p < n; ++p) {  // ascending p: components numbered by smallest member
     const std::uint32_t r = uf.find(p);
-    if (root_to_comp[r] == kUnset) {
-      root_to_comp[r] = static_cast<std::uint32_t>(a.members.size());
-      a.members.emplace_back();
-    }
+    if (root_to_comp[r] == kUnset) root_to_comp[r] = count++;
     a.component[p] = root_to_comp[r];
-    a.members[root_to_comp[r]].push_back(p);
   }
-  return a;
+  a.members.resize(count);
+  for (auto& m : a.members) m.clear();
+  for (std::uint32_t p = 0; p < n; ++p) a.members[a.component[p]].push_back(p);
 }
 
 const std::vector<std::uint64_t>& PersistentLabels::update(const Agglomerates& now) {
@@ -79,22 +86,39 @@ const std::vector<std::uint64_t>& PersistentLabels::update(const Agglomerates& n
   } else {
     // For each component, the old label contributing most members (ties: smaller label).
     std::vector<std::pair<std::uint64_t, std::size_t>> best(nc, {0, 0});
+    std::vector<std::uint64_t> labs;
     for (std::size_t c = 0; c < nc; ++c) {
-      std::map<std::uint64_t, std::size_t> votes;
-      for (auto p : now.members[c]) ++votes[particle_label_[p]];
-      for (const auto& [lab, cnt] : votes)
-        if (cnt > best[c].second) best[c] = {lab, cnt};  // map order: first max = smallest label
+      const auto& mem = now.members[c];
+      const std::uint64_t l0 = particle_label_[mem.front()];
+      bool uniform = true;
+      for (auto p : mem) uniform = uniform && particle_label_[p] == l0;
+      if (uniform) {  // the common case (no merge or split since the last sample)
+        best[c] = {l0, mem.size()};
+        continue;
+      }
+      labs.clear();
+      for (auto p : mem) labs.push_back(particle_label_[p]);
+      std::sort(labs.begin(), labs.end());
+      for (std::size_t k = 0; k < labs.size();) {  // runs of equal labels, ascending: first max wins
+        std::size_t e = k;
+        while (e < labs.size() && labs[e] == labs[k]) ++e;
+        if (e - k > best[c].second) best[c] = {labs[k], e - k};
+        k = e;
+      }
     }
     // An old label goes to the component inheriting most of its members (ties: smaller component).
-    std::map<std::uint64_t, std::size_t> owner;
-    for (std::size_t c = 0; c < nc; ++c) {
-      auto it = owner.find(best[c].first);
-      if (it == owner.end() || best[it->second].second < best[c].second) owner[best[c].first] = c;
-    }
+    std::vector<std::pair<std::uint64_t, std::size_t>> owner;  // (label, component), sorted by label
+    owner.reserve(nc);
+    for (std::size_t c = 0; c < nc; ++c) owner.emplace_back(best[c].first, c);
+    std::sort(owner.begin(), owner.end());
     std::vector<bool> has(nc, false);
-    for (const auto& [lab, c] : owner) {
-      labels_[c] = lab;
-      has[c] = true;
+    for (std::size_t k = 0; k < owner.size();) {
+      std::size_t e = k, win = owner[k].second;  // ascending c within a label: strict > keeps the smaller
+      for (; e < owner.size() && owner[e].first == owner[k].first; ++e)
+        if (best[owner[e].second].second > best[win].second) win = owner[e].second;
+      labels_[win] = owner[k].first;
+      has[win] = true;
+      k = e;
     }
     for (std::size_t c = 0; c < nc; ++c)
       if (!has[c]) labels_[c] = next_++;

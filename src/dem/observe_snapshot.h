@@ -79,6 +79,9 @@ struct Agglomerates {
 /// Connected components of the bond graph over n particles (union-find). Bonds with an index
 /// >= n are rejected with InvalidParameter.
 Agglomerates find_agglomerates(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds);
+/// The same into `out`, reusing its storage and the scratch forest `uf` (the per-sample path).
+void find_agglomerates(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds,
+                       Agglomerates& out, UnionFind& uf);
 
 /// Persistent agglomerate labels. A component keeps the label of the previous-sample component
 /// that gave it the largest number of members (ties: the smaller label); a label is given to

@@ -92,8 +92,7 @@ Plan make_plan(const scene::Scene& sc, int threads) {
   return p;
 }
 
-Snapshot take_snapshot(const DemSystem& sys) {
-  Snapshot s;
+void take_snapshot(const DemSystem& sys, Snapshot& s) {
   const int n = sys.size();
   s.time_s = sys.time();
   s.box_length_m = sys.box_length();
@@ -108,9 +107,8 @@ Snapshot take_snapshot(const DemSystem& sys) {
   s.mass_kg = sys.masses();
   s.radius_m = sys.radii();
   const auto& b = sys.bonded_pairs();
-  s.bonds.reserve(b.size());
+  s.bonds.clear();
   for (const auto& [i, j] : b) s.bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
-  return s;
 }
 
 class ShearRun {
@@ -174,10 +172,14 @@ class ShearRun {
 
  private:
   void sample() {
-    const Snapshot s = take_snapshot(sys_);
-    const Agglomerates agg = find_agglomerates(s.size(), s.bonds);
+    take_snapshot(sys_, snap_);  // into the run's buffers: no per-sample allocation
+    const Snapshot& s = snap_;
+    find_agglomerates(s.size(), s.bonds, agg_, uf_);
+    const Agglomerates& agg = agg_;
     tracker_.observe(s.time_s, agg);
-    const auto& labels = labels_.update(agg);
+    // Persistent labels exist for the snapshots only (nothing else reads them): skip their
+    // per-sample cost when snapshots are off.
+    if (plan_.snapshot_every > 0) labels_.update(agg);
     const Temperatures temps = measure_temperatures(s, agg, plan_.max_size);
     // The t = 0 sample only initialises the partition; statistics start with the first K steps.
     if (samples_ > 0) stats_.add_sample(s.time_s, temps, agg);
@@ -213,7 +215,7 @@ class ShearRun {
       std::vector<std::uint32_t> sz(s.size());
       for (std::size_t c = 0; c < agg.count(); ++c)
         for (auto p : agg.members[c]) {
-          pl[p] = labels[c];
+          pl[p] = labels_.labels()[c];
           sz[p] = static_cast<std::uint32_t>(agg.members[c].size());
         }
       char name[64];
@@ -350,6 +352,9 @@ class ShearRun {
   ShearStatistics stats_;
   Table series_;
   std::int64_t samples_ = 0;
+  Snapshot snap_;      // per-sample scratch (contents valid only inside sample())
+  Agglomerates agg_;
+  UnionFind uf_;
   std::array<std::uint64_t, 5> cum_{};  // agglomerations, breakages, rebounds, interrupted, restructurings
   double wall_s_ = 0;
   bool resumed_ = false;

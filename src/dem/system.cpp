@@ -391,8 +391,7 @@ void DemSystem::compute_forces() {
   (void)nt;
   std::uint64_t onsets_pass = 0;  // integer sum: order-independent
   int bad = 0;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles) reduction(+ : onsets_pass) reduction(| : bad)
-  for (int i = 0; i < n; ++i) {
+  auto body = [&](int i, std::uint64_t& onsets_acc, int& bad_acc) {
     double fxi = 0.0, fyi = 0.0, fzi = 0.0;
     std::uint32_t onsets = 0;
     const double xi = x_[i], yi = y_[i], zi = z_[i];
@@ -437,8 +436,16 @@ void DemSystem::compute_forces() {
     fx_[i] = fxi;
     fy_[i] = fyi;
     fz_[i] = fzi;
-    onsets_pass += onsets;
-    bad |= std::isfinite(fxi + fyi + fzi) ? 0 : 1;
+    onsets_acc += onsets;
+    bad_acc |= std::isfinite(fxi + fyi + fzi) ? 0 : 1;
+  };
+  // The serial branch does not enter the OpenMP runtime at all: an `if(false)` parallel region
+  // still costs a call into libgomp (with syscalls) per pass, measurable at N = 471.
+  if (nt > 1 && n >= kParallelMinParticles) {
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : onsets_pass) reduction(| : bad)
+    for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
+  } else {
+    for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
   }
   onsets_total_ += onsets_pass;
   bonded_valid_ = false;
@@ -471,12 +478,17 @@ void DemSystem::kick(double h) {
   const int n = size();
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles)
-  for (int i = 0; i < n; ++i) {
+  auto body = [&](int i) {
     const double a = h * inv_mass_[i];
     vx_[i] += a * fx_[i];
     vy_[i] += a * fy_[i];
     vz_[i] += a * fz_[i];
+  };
+  if (nt > 1 && n >= kParallelMinParticles) {  // (serial branch: see compute_forces)
+#pragma omp parallel for schedule(static) num_threads(nt)
+    for (int i = 0; i < n; ++i) body(i);
+  } else {
+    for (int i = 0; i < n; ++i) body(i);
   }
 }
 
@@ -492,14 +504,13 @@ void DemSystem::kick_drift_wrap(double hk, double h) {
   double pmax = 0.0;
   const int nt = threads();
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1 && n >= kParallelMinParticles) reduction(max : pmax)
-  for (int i = 0; i < n; ++i) {
+  auto body = [&](int i, double& pmax_acc) {
     const double a = hk * inv_mass_[i];
     double vx = vx_[i] + a * fx_[i], vy = vy_[i] + a * fy_[i], vz = vz_[i] + a * fz_[i];
     const double cx = vx - rate * (y_[i] - half_l);
     const double p = path_[i] + h * std::sqrt(cx * cx + vy * vy + vz * vz);
     path_[i] = p;
-    pmax = p > pmax ? p : pmax;
+    pmax_acc = p > pmax_acc ? p : pmax_acc;
     double x = x_[i] + h * vx, y = y_[i] + h * vy, z = z_[i] + h * vz;
     if (y >= l) {  // crossed the top face: re-enter at the bottom, shifted by -offset, v_x - gamma_dot L
       y -= l;
@@ -515,6 +526,12 @@ void DemSystem::kick_drift_wrap(double hk, double h) {
     if (!(z >= 0.0 && z < l)) z = wrap_coord(z, l);
     x_[i] = x, y_[i] = y, z_[i] = z;
     vx_[i] = vx, vy_[i] = vy, vz_[i] = vz;
+  };
+  if (nt > 1 && n >= kParallelMinParticles) {  // (serial branch: see compute_forces)
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : pmax)
+    for (int i = 0; i < n; ++i) body(i, pmax);
+  } else {
+    for (int i = 0; i < n; ++i) body(i, pmax);
   }
   max_path_ = pmax;
   strain_since_build_ += std::abs(rate) * h;
