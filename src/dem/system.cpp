@@ -183,7 +183,6 @@ DemSystem::~DemSystem() = default;
 void DemSystem::init_derived() {
   const std::size_t n = x_.size();
   fx_.assign(n, 0.0), fy_.assign(n, 0.0), fz_.assign(n, 0.0);
-  path_.assign(n, 0.0);
   max_radius_ = *std::max_element(radius_.begin(), radius_.end());
   {
     const contact::Body b0{radius_[0], mass_[0], cfg_.youngs_modulus_pa, cfg_.poisson_ratio};
@@ -317,8 +316,9 @@ void DemSystem::build_neighbours() {
           for (int j = cell_head_[cidx(xcells[b], yc[a], zc[k])]; j >= 0; j = cell_next_[j]) visit(j);
     }
   };
+  const bool half = half_list();
   auto accept = [&](int i, int j) {
-    if (j == i) return false;
+    if (half ? j <= i : j == i) return false;
     double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
     int s = 0;
     le_minimum_image(dx, dy, dz, l, half_l, off, s);
@@ -354,12 +354,13 @@ void DemSystem::build_neighbours() {
       }
     }
   }
-  std::fill(path_.begin(), path_.end(), 0.0);
   max_path_ = 0.0;
   strain_since_build_ = 0.0;
   ++cost_.list_builds;
   cost_.neighbours_s += seconds_since(t0);
 }
+
+bool DemSystem::half_list() const { return size() < kParallelMinParticles; }
 
 bool DemSystem::needs_rebuild() const {
   // A pair outside the list (|r| > r_list) at the build can come within the interaction range
@@ -370,12 +371,13 @@ bool DemSystem::needs_rebuild() const {
   // across the sheared faces follow the same bound (their offset moves exactly with the
   // streaming), so the LE offset needs no separate term. Rebuild when
   //   2 p_max + Gamma r_list >= skin  (with a 1% margin for the O(dt) step error).
-  const double m1 = max_path_, m2 = max_path_;  // p_i + p_j <= 2 max p
+  const double m1 = max_path_, m2 = max_path_;  // p_i + p_j <= 2 max p <= 2 max_path_
   return (m1 + m2 + strain_since_build_ * list_cutoff_) * kRebuildSafety >= skin_;
 }
 
 // ---------------------------------------------------------------------------------------------
-// forces: per particle over its full list (fixed order => identical for any thread count)
+// forces: below kParallelMinParticles (always serial) over a half list with Newton's third law;
+// above it over the full list, per particle (fixed order => identical for any thread count)
 
 void DemSystem::compute_forces() {
   const auto t0 = Clock::now();
@@ -391,61 +393,102 @@ void DemSystem::compute_forces() {
   (void)nt;
   std::uint64_t onsets_pass = 0;  // integer sum: order-independent
   int bad = 0;
-  auto body = [&](int i, std::uint64_t& onsets_acc, int& bad_acc) {
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0;
-    std::uint32_t onsets = 0;
-    const double xi = x_[i], yi = y_[i], zi = z_[i];
-    const double vxi = vx_[i], vyi = vy_[i], vzi = vz_[i];
-    const double ri = radius_[i], mi = mass_[i];
-    for (int e = nbr_start_[i], ee = nbr_start_[i + 1]; e < ee; ++e) {
-      const int j = nbr_j_[e];
-      double dx = xi - x_[j], dy = yi - y_[j], dz = zi - z_[j];
-      int s = 0;
-      le_minimum_image(dx, dy, dz, l, half_l, off, s);
-      const double rsum = ri + radius_[j];
-      const double reach = rsum + coh_range;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= reach * reach) {
-        nbr_contact_[e] = 0;
-        nbr_bond_[e] = 0;
-        continue;
-      }
-      const double dist = std::sqrt(d2);
-      const double inv = 1.0 / dist;
-      const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-      const double gap = dist - rsum;  // D [m], < 0 in contact
-      double fn = 0.0;                 // normal force on i along +n_ij [N], > 0 repulsive
-      const std::uint8_t was = nbr_contact_[e];
-      if (gap < 0.0) {
-        const double delta = -gap;
-        // relative velocity of i with respect to j's image: v_i - v_j - shift gamma_dot L x_hat
-        const double rvx = vxi - vx_[j] - s * gl, rvy = vyi - vy_[j], rvz = vzi - vz_[j];
-        const double vn = -(rvx * nx + rvy * ny + rvz * nz);  // d delta/dt, > 0 on approach
-        fn = uniform ? pair0.normal_force(delta, vn) : pair_for(mi, mass_[j], ri, radius_[j]).normal_force(delta, vn);
-        nbr_contact_[e] = 1;
-        if (!was && j > i) ++onsets;
-      } else {
-        nbr_contact_[e] = 0;
-      }
-      if (coh) fn -= cohesion_force(gap);  // Eqs. (2)-(7), tabulated; Eq. (3) below D_min; attractive
-      nbr_bond_[e] = gap < bond_d || gap < 0.0 ? 1 : 0;
-      fxi += fn * nx;
-      fyi += fn * ny;
-      fzi += fn * nz;
+  // Force on i from list entry e = (i, j) along +n_ij [N] (0 outside the interaction range);
+  // updates the entry's contact and bond flags and counts a new contact once per pair (j > i).
+  auto pair_force = [&](int i, int e, double xi, double yi, double zi, double vxi, double vyi, double vzi,
+                        double ri, double mi, std::uint32_t& onsets, double& nx, double& ny, double& nz) -> double {
+    const int j = nbr_j_[e];
+    double dx = xi - x_[j], dy = yi - y_[j], dz = zi - z_[j];
+    int s = 0;
+    le_minimum_image(dx, dy, dz, l, half_l, off, s);
+    const double rsum = ri + radius_[j];
+    const double reach = rsum + coh_range;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= reach * reach) {
+      nbr_contact_[e] = 0;
+      nbr_bond_[e] = 0;
+      return 0.0;
     }
-    fx_[i] = fxi;
-    fy_[i] = fyi;
-    fz_[i] = fzi;
-    onsets_acc += onsets;
-    bad_acc |= std::isfinite(fxi + fyi + fzi) ? 0 : 1;
+    const double dist = std::sqrt(d2);
+    const double inv = 1.0 / dist;
+    nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const double gap = dist - rsum;  // D [m], < 0 in contact
+    double fn = 0.0;                 // normal force on i along +n_ij [N], > 0 repulsive
+    const std::uint8_t was = nbr_contact_[e];
+    if (gap < 0.0) {
+      const double delta = -gap;
+      // relative velocity of i with respect to j's image: v_i - v_j - shift gamma_dot L x_hat
+      const double rvx = vxi - vx_[j] - s * gl, rvy = vyi - vy_[j], rvz = vzi - vz_[j];
+      const double vn = -(rvx * nx + rvy * ny + rvz * nz);  // d delta/dt, > 0 on approach
+      fn = uniform ? pair0.normal_force(delta, vn) : pair_for(mi, mass_[j], ri, radius_[j]).normal_force(delta, vn);
+      nbr_contact_[e] = 1;
+      if (!was && j > i) ++onsets;
+    } else {
+      nbr_contact_[e] = 0;
+    }
+    if (coh) fn -= cohesion_force(gap);  // Eqs. (2)-(7), tabulated; Eq. (3) below D_min; attractive
+    nbr_bond_[e] = gap < bond_d || gap < 0.0 ? 1 : 0;
+    return fn;
   };
-  // The serial branch does not enter the OpenMP runtime at all: an `if(false)` parallel region
-  // still costs a call into libgomp (with syscalls) per pass, measurable at N = 471.
-  if (nt > 1 && n >= kParallelMinParticles) {
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : onsets_pass) reduction(| : bad)
-    for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
+  if (half_list()) {
+    // Half list (each pair once, j > i), serial: Newton's third law halves the pair work. The
+    // accumulation order (scatter from k < i, then i's own pairs) is fixed by the set of pairs in
+    // range, so results do not depend on which valid list is held (checkpoint restarts).
+    std::fill(fx_.begin(), fx_.end(), 0.0);
+    std::fill(fy_.begin(), fy_.end(), 0.0);
+    std::fill(fz_.begin(), fz_.end(), 0.0);
+    std::uint32_t onsets = 0;
+    for (int i = 0; i < n; ++i) {
+      double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+      const double xi = x_[i], yi = y_[i], zi = z_[i], vxi = vx_[i], vyi = vy_[i], vzi = vz_[i];
+      const double ri = radius_[i], mi = mass_[i];
+      for (int e = nbr_start_[i], ee = nbr_start_[i + 1]; e < ee; ++e) {
+        double nx = 0, ny = 0, nz = 0;
+        const double fn = pair_force(i, e, xi, yi, zi, vxi, vyi, vzi, ri, mi, onsets, nx, ny, nz);
+        if (fn == 0.0) continue;
+        const int j = nbr_j_[e];
+        fxi += fn * nx;
+        fyi += fn * ny;
+        fzi += fn * nz;
+        fx_[j] -= fn * nx;
+        fy_[j] -= fn * ny;
+        fz_[j] -= fn * nz;
+      }
+      fx_[i] += fxi;
+      fy_[i] += fyi;
+      fz_[i] += fzi;
+    }
+    for (int i = 0; i < n; ++i) bad |= std::isfinite(fx_[i] + fy_[i] + fz_[i]) ? 0 : 1;
+    onsets_pass = onsets;
   } else {
-    for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
+    // Full list, one particle per iteration: no write conflicts, and each particle sums its own
+    // pairs in list order, so results are identical for any thread count.
+    auto body = [&](int i, std::uint64_t& onsets_acc, int& bad_acc) {
+      double fxi = 0.0, fyi = 0.0, fzi = 0.0;
+      std::uint32_t onsets = 0;
+      const double xi = x_[i], yi = y_[i], zi = z_[i], vxi = vx_[i], vyi = vy_[i], vzi = vz_[i];
+      const double ri = radius_[i], mi = mass_[i];
+      for (int e = nbr_start_[i], ee = nbr_start_[i + 1]; e < ee; ++e) {
+        double nx = 0, ny = 0, nz = 0;
+        const double fn = pair_force(i, e, xi, yi, zi, vxi, vyi, vzi, ri, mi, onsets, nx, ny, nz);
+        fxi += fn * nx;
+        fyi += fn * ny;
+        fzi += fn * nz;
+      }
+      fx_[i] = fxi;
+      fy_[i] = fyi;
+      fz_[i] = fzi;
+      onsets_acc += onsets;
+      bad_acc |= std::isfinite(fxi + fyi + fzi) ? 0 : 1;
+    };
+    // The serial branch does not enter the OpenMP runtime at all: an `if(false)` parallel region
+    // still costs a call into libgomp (with syscalls) per pass, measurable at N = 471.
+    if (nt > 1 && n >= kParallelMinParticles) {
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : onsets_pass) reduction(| : bad)
+      for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
+    } else {
+      for (int i = 0; i < n; ++i) body(i, onsets_pass, bad);
+    }
   }
   onsets_total_ += onsets_pass;
   bonded_valid_ = false;
@@ -508,9 +551,8 @@ void DemSystem::kick_drift_wrap(double hk, double h) {
     const double a = hk * inv_mass_[i];
     double vx = vx_[i] + a * fx_[i], vy = vy_[i] + a * fy_[i], vz = vz_[i] + a * fz_[i];
     const double cx = vx - rate * (y_[i] - half_l);
-    const double p = path_[i] + h * std::sqrt(cx * cx + vy * vy + vz * vz);
-    path_[i] = p;
-    pmax_acc = p > pmax_acc ? p : pmax_acc;
+    const double c2 = cx * cx + vy * vy + vz * vz;
+    pmax_acc = c2 > pmax_acc ? c2 : pmax_acc;  // max |c|^2 this step
     double x = x_[i] + h * vx, y = y_[i] + h * vy, z = z_[i] + h * vz;
     if (y >= l) {  // crossed the top face: re-enter at the bottom, shifted by -offset, v_x - gamma_dot L
       y -= l;
@@ -533,7 +575,10 @@ void DemSystem::kick_drift_wrap(double hk, double h) {
   } else {
     for (int i = 0; i < n; ++i) body(i, pmax);
   }
-  max_path_ = pmax;
+  // Path bound: sum over steps of h max_i |c_i| >= max_i (sum over steps of h |c_i|), one sqrt
+  // per step instead of one per particle (the fastest particle rarely changes between builds,
+  // so the bound is barely looser; measured: the same list-build count at N = 471).
+  max_path_ += h * std::sqrt(pmax);
   strain_since_build_ += std::abs(rate) * h;
   offset_ = off;
 }

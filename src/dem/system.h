@@ -264,6 +264,9 @@ class DemSystem {
   double skin() const { return skin_; }
   /// Number of (i, j) entries in the full neighbour list (each pair counted twice).
   std::size_t neighbour_entries() const { return nbr_j_.size(); }
+  /// True when the list holds each pair once (N < kParallelMinParticles, always serial); false:
+  /// each pair in both particles' lists (the thread-parallel layout).
+  bool half_list() const;
 
   /// Brute-force O(N^2) force on every particle [N] over all periodic images within range
   /// (reference for the LE test; does not change the state).
@@ -303,8 +306,8 @@ class DemSystem {
   std::vector<std::int64_t> id_;
   std::vector<double> radius_, mass_, inv_mass_;
   std::vector<double> x_, y_, z_, vx_, vy_, vz_, fx_, fy_, fz_;
-  // peculiar path length integral |v - u_stream| dt since the last list build [m]
-  std::vector<double> path_;
+  // bound on every particle's peculiar path length since the last list build [m]:
+  // sum over steps of dt max_i |v_i - u_stream(y_i)| >= max_i integral |v_i - u_stream| dt
   double max_path_ = 0.0;
   double strain_since_build_ = 0.0;  // integral of |gamma_dot| dt since the last build [-]
 
@@ -322,7 +325,8 @@ class DemSystem {
   double coh_d0_ = 0.0, coh_inv_h_ = 0.0;
   double list_cutoff_ = 0.0, skin_ = 0.0, max_radius_ = 0.0;
 
-  // full neighbour list (CSR): nbr_j_[nbr_start_[i] .. nbr_start_[i+1]) sorted by j
+  // neighbour list (CSR): nbr_j_[nbr_start_[i] .. nbr_start_[i+1]) sorted by j; half (j > i only)
+  // when half_list()
   std::vector<int> nbr_start_, nbr_j_;
   std::vector<std::uint8_t> nbr_contact_, nbr_bond_;  // per entry flags from the last force pass
   std::vector<int> nbr_shift_;                        // scratch for list build
