@@ -269,6 +269,39 @@ TEST(ExtractionPerInterval, AgreesWithPooledWhenTheTemperatureIsConstant) {
   }
 }
 
+TEST(ExtractionDiscard, DropsLeadingIntervalsAndRefusesDroppingAll) {
+  SyntheticTruth t = two_size_truth();
+  std::vector<ReplicateStats> reps;
+  for (int k = 0; k < 3; ++k) {
+    Rng rng = make_rng(41, k);
+    reps.push_back(synthetic_replicate(t, rng, k, 41));
+  }
+  ExtractionParams p = ideal_params(0);
+  const auto all = extract_continuum_inputs(reps, p);
+  const int n_iv = static_cast<int>(reps.front().intervals.size());
+  ASSERT_GE(n_iv, 2);
+  p.discard_intervals = 1;
+  const auto rest = extract_continuum_inputs(reps, p);
+  EXPECT_EQ(all.cells, 3 * n_iv);
+  EXPECT_EQ(rest.cells, 3 * (n_iv - 1));
+  // The same as extracting from replicates that never had their first interval.
+  auto trimmed = reps;
+  for (auto& r : trimmed) r.intervals.erase(r.intervals.begin());
+  p.discard_intervals = 0;
+  const auto ref = extract_continuum_inputs(trimmed, p);
+  for (int q = 0; q < pair_count(2); ++q) {
+    EXPECT_EQ(rest.pairs[q].collisions, ref.pairs[q].collisions);
+    EXPECT_EQ(rest.pairs[q].d_coll_m.value, ref.pairs[q].d_coll_m.value);
+  }
+  p.discard_intervals = n_iv;
+  try {
+    extract_continuum_inputs(reps, p);
+    FAIL() << "discarding every interval must be refused";
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("extraction.discard_intervals"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ExtractionOutput, TableAndJsonCarryTheContractColumnsAndKeys) {
   SyntheticTruth t = two_size_truth();
   std::vector<ReplicateStats> reps;

@@ -71,6 +71,7 @@ void validate(const ExtractionParams& p) {
   require_in_range("ExtractionParams.bootstrap_resamples", p.bootstrap_resamples, Range::closed(0, kMaxResamples));
   require_in_range("ExtractionParams.confidence_level", p.confidence_level, Range::open(0.0, 1.0));
   require_in_range("ExtractionParams.censor_confidence", p.censor_confidence, Range::open(0.0, 1.0));
+  require_in_range("ExtractionParams.discard_intervals", p.discard_intervals, Range::closed(0, 1e6));
 }
 
 ExtractionParams extraction_params(const scene::Scene& sc) {
@@ -85,6 +86,7 @@ ExtractionParams extraction_params(const scene::Scene& sc) {
   p.averaging = sc.choice("extraction.averaging") == "per-interval" ? Averaging::PerInterval : Averaging::Pooled;
   p.interval = sc.choice("extraction.interval") == "bca" ? IntervalMethod::Bca : IntervalMethod::Percentile;
   p.g0 = sc.choice("extraction.g0") == "ideal" ? G0Model::Ideal : G0Model::Lebowitz;
+  p.discard_intervals = static_cast<int>(sc.integer("extraction.discard_intervals"));
   validate(p);
   return p;
 }
@@ -437,9 +439,17 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
   const bool by_replicate = reps.size() >= 2;
   x.resampling_unit = by_replicate ? "replicate" : "interval";
   for (const auto& r : reps) {
+    const auto skip = static_cast<std::size_t>(p.discard_intervals);
+    if (skip >= r.intervals.size())
+      throw InvalidParameter("extraction.discard_intervals = " + std::to_string(p.discard_intervals) + ": must be below the " +
+                             std::to_string(r.intervals.size()) + " shear intervals of " + r.source +
+                             " (allowed range [0, " + std::to_string(r.intervals.size() - 1) + "])");
+  }
+  for (const auto& r : reps) {
     x.sources.push_back(r.source);
     if (by_replicate) unit_cells.emplace_back();
-    for (const auto& iv : r.intervals) {
+    for (std::size_t k = static_cast<std::size_t>(p.discard_intervals); k < r.intervals.size(); ++k) {
+      const auto& iv = r.intervals[k];
       cells.push_back(cell_aggregate(iv, S));
       if (by_replicate) unit_cells.back().push_back(static_cast<int>(cells.size()) - 1);
       else unit_cells.push_back({static_cast<int>(cells.size()) - 1});
@@ -598,11 +608,10 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
   }
   const double fmean = fsum / static_cast<double>(reps.size());
   x.fraction_particles_above_S.value = fmean;
+  ExtractionParams percentile = p;  // no jackknife for this one: percentile interval
+  percentile.interval = IntervalMethod::Percentile;
   std::tie(x.fraction_particles_above_S.lo, x.fraction_particles_above_S.hi) =
-      by_replicate && B > 0 ? interval_of(bfrac, fmean, {}, ExtractionParams{p.bootstrap_resamples, p.confidence_level,
-                                                                              p.censor_confidence, p.temperature, p.averaging,
-                                                                              IntervalMethod::Percentile, p.g0, p.seed})
-                            : std::pair<double, double>{kNaN, kNaN};
+      by_replicate && B > 0 ? interval_of(bfrac, fmean, {}, percentile) : std::pair<double, double>{kNaN, kNaN};
   return x;
 }
 
@@ -630,6 +639,7 @@ Table to_table(const ContinuumInputs& x, const std::string& generator) {
   t.set_meta("averaging", to_string(x.params.averaging));
   t.set_meta("temperature", to_string(x.params.temperature));
   t.set_meta("g0", to_string(x.params.g0));
+  t.set_meta("discard_intervals", std::to_string(x.params.discard_intervals));
   t.set_meta("ci", std::string(to_string(x.params.interval)) + " bootstrap over " + x.resampling_unit + "s, " +
                        std::to_string(x.params.bootstrap_resamples) + " resamples, level " +
                        format_number(x.params.confidence_level) + ", seed " + std::to_string(x.params.seed));

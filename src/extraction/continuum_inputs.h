@@ -68,6 +68,9 @@ struct ExtractionParams {
   Averaging averaging = Averaging::Pooled;
   IntervalMethod interval = IntervalMethod::Percentile;
   G0Model g0 = G0Model::Lebowitz;
+  /// Intervals dropped at the start of every replicate [-], >= 0 and below each replicate's
+  /// interval count (checked at extraction); per-interval statistics only.
+  int discard_intervals = 0;
   std::uint64_t seed = kDefaultSeed;   ///< seed of the bootstrap resampling stream
 };
 /// Throws InvalidParameter naming the field, value and range.

@@ -20,6 +20,11 @@ void declare_extraction_keys(Schema& s) {
            "likelihood over (replicate, interval) cells, each with its own sigma2", shear);
   s.choice("extraction.interval", "percentile", {"percentile", "bca"},
            "bootstrap interval: percentile or bias-corrected and accelerated (BCa, jackknife over replicates)", shear);
+  s.integer("extraction.discard_intervals", 0, Range::closed(0, 1e6),
+            "shear intervals discarded at the start of every replicate (e.g. 1: the cold-start transient of the "
+            "first 75 1/s interval); 0 = the paper's recipe, every interval. Whole-run figures (daughter "
+            "distribution, fraction above S) are not affected",
+            shear);
   s.choice("extraction.g0", "lebowitz", {"lebowitz", "ideal"},
            "g0_ij used to invert Eq. 17: Lebowitz mixture form at the measured eps_k (as the continuum model), or 1",
            shear);
