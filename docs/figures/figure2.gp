@@ -17,15 +17,18 @@ set yrange [0:250]
 plot f every ::1 using 1:2 with steps lw 2 notitle
 set ylabel 'theta [m^2/s^2]'
 set logscale y
+set key bottom right
 set format y '10^{%T}'
 set autoscale y
 plot f every ::1 using 1:3 with lines lw 1 title 'theta = <C^2>/3 about the imposed profile', \
      f every ::1 using 1:5 with lines lw 1 title 'theta about the measured profile'
 unset logscale y
+set key bottom right
 set format y '%g'
 set ylabel 'particles'
 set xlabel 't [s]'
 set yrange [0:480]
+set key center right
 plot f every ::1 using 1:9 with lines lw 1.5 title 'in singlets (n_1)', \
      f every ::1 using 1:8 with lines lw 1.5 title 'largest agglomerate'
 unset multiplot

@@ -33,3 +33,10 @@ std::vector<ReferenceGenerator> registered_references();
   [[maybe_unused]] static const bool COHBENCH_REFERENCE_CAT(ref_registered_, SYMBOL) =                  \
       ::cohbench::verify::register_reference({NAME, DESCRIPTION, false, &COHBENCH_REFERENCE_CAT(gen_, SYMBOL)}); \
   static ::cohbench::Table COHBENCH_REFERENCE_CAT(gen_, SYMBOL)([[maybe_unused]] ::cohbench::ProgressSink * progress)
+
+/// The same for a long-running generator (regenerated only with `--all`).
+#define COHBENCH_REFERENCE_LONG(SYMBOL, NAME, DESCRIPTION)                                              \
+  static ::cohbench::Table COHBENCH_REFERENCE_CAT(gen_, SYMBOL)(::cohbench::ProgressSink * progress);   \
+  [[maybe_unused]] static const bool COHBENCH_REFERENCE_CAT(ref_registered_, SYMBOL) =                  \
+      ::cohbench::verify::register_reference({NAME, DESCRIPTION, true, &COHBENCH_REFERENCE_CAT(gen_, SYMBOL)}); \
+  static ::cohbench::Table COHBENCH_REFERENCE_CAT(gen_, SYMBOL)([[maybe_unused]] ::cohbench::ProgressSink * progress)

@@ -1,0 +1,133 @@
+// Reference generator (long-running): the continuum inputs table of the paper's full ensemble —
+// `shear.replicates` (10) replicates × `shear.oscillations` (5) oscillations of the embedded
+// oscillating-shear scene (Table 1, 471 particles), merged by `extract` with the scene's
+// extraction settings (the paper's pooled recipe, B = 2000 bootstrap resamples over replicates).
+// [Kellogg2023] Sec. 2.1.3, Fig. 3.
+//
+// The replicates are the same runs as
+//   seq 0 9 | xargs -P "$(nproc)" -I{} cohbench shear --replicate {} --threads 1 --out DIR/r{}
+// (default seed): each is run, resumed from its checkpoint, or — when DIR/r{k} holds a finished
+// run of the same scene, seed and replicate — reused. DIR is $COHBENCH_ENSEMBLE_DIR, default
+// runs/full-ensemble. One replicate per hardware thread. About 15 min per replicate on one core
+// of the 2-core development VM (README).
+//
+// Run: cohbench reference regenerate --all --only '^full-ensemble-continuum-inputs$'
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "dem/checkpoint.h"
+#include "dem/shear_run.h"
+#include "extraction/continuum_inputs.h"
+#include "extraction/replicate_stats.h"
+#include "scene/scene.h"
+#include "verify/reference.h"
+
+using namespace cohbench;
+
+namespace {
+std::filesystem::path ensemble_dir() {
+  const char* env = std::getenv("COHBENCH_ENSEMBLE_DIR");
+  return env != nullptr && *env != '\0' ? std::filesystem::path(env) : std::filesystem::path("runs/full-ensemble");
+}
+
+dem::ShearRunOptions replicate_options(int k, const std::filesystem::path& dir) {
+  dem::ShearRunOptions o;
+  o.seed = kDefaultSeed;
+  o.replicate = k;
+  o.threads = 1;
+  o.out_dir = dir;
+  return o;
+}
+
+// An existing run folder must hold this scene, seed and replicate (checked for every replicate
+// before any work starts).
+void check_existing(const scene::Scene& sc, int k, const std::filesystem::path& dir) {
+  if (!std::filesystem::exists(dir / dem::kCheckpointFile)) return;
+  const Json cp = dem::read_checkpoint(dir);
+  // The run's scene as resume_shear rebuilds it (embedded defaults + the saved keys), so keys
+  // added since the run was made compare at their defaults.
+  scene::Scene run_sc = scene::Scene::embedded(cp.at("scene_name").get<std::string>());
+  run_sc.apply_toml(cp.at("scene_toml").get<std::string>(), (dir / dem::kCheckpointFile).string());
+  const bool same = run_sc.to_toml() == sc.to_toml() &&
+                    cp.at("seed").get<std::uint64_t>() == kDefaultSeed && cp.at("replicate").get<int>() == k;
+  if (!same)
+    throw InvalidParameter("full-ensemble reference: " + dir.string() +
+                           " holds a run of another scene, seed or replicate (expected the embedded oscillating-shear "
+                           "scene, seed " + std::to_string(kDefaultSeed) + ", replicate " + std::to_string(k) +
+                           "); move it away or set COHBENCH_ENSEMBLE_DIR to an empty folder");
+}
+
+// Runs, resumes or reuses replicate k in dir (see the file comment).
+void ensure_replicate(const scene::Scene& sc, int k, const std::filesystem::path& dir) {
+  const auto o = replicate_options(k, dir);
+  if (std::filesystem::exists(dir / dem::kCheckpointFile))
+    dem::resume_shear(dir, o);  // a finished run returns at once
+  else
+    dem::run_shear(sc, o);
+}
+}  // namespace
+
+COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
+                        "continuum inputs of the paper's full DEM ensemble (10 replicates x 5 oscillations, 471 particles; "
+                        "Fig. 3), with bootstrap CIs over replicates (hours: one replicate per core)") {
+  scene::Scene sc = scene::Scene::embedded(scene::kShearScene);
+  sc.validate();
+  const int R = static_cast<int>(sc.integer("shear.replicates"));
+  const auto dir = ensemble_dir();
+  for (int k = 0; k < R; ++k) check_existing(sc, k, dir / ("r" + std::to_string(k)));
+  std::filesystem::create_directories(dir);
+  const int jobs = std::max(1, std::min<int>(R, static_cast<int>(std::thread::hardware_concurrency())));
+  std::atomic<int> next{0}, done{0};
+  std::mutex mu;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (int k = next++; k < R; k = next++) {
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (failure) return;  // stop taking replicates after a failure
+      }
+      try {
+        ensure_replicate(sc, k, dir / ("r" + std::to_string(k)));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mu);  // the sink is not thread-safe
+      report_progress(progress, static_cast<double>(++done) / R, "full ensemble: replicates");
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  std::vector<extraction::ReplicateStats> reps;
+  std::vector<std::string> commits;  // the builds that ran the replicates (may predate this one)
+  for (int k = 0; k < R; ++k) {
+    const auto path = dir / ("r" + std::to_string(k)) / "stats.json";
+    reps.push_back(extraction::read_replicate_stats(path));
+    const Json doc = Json::parse(read_file(path));  // (already validated by read_replicate_stats)
+    const std::string c = doc.value("commit", std::string("unknown"));
+    if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
+  }
+  extraction::ExtractionParams p = extraction::extraction_params(sc);
+  p.seed = kDefaultSeed;
+  const auto x = extraction::extract_continuum_inputs(reps, p);
+  Table t = extraction::to_table(x, "cohbench reference regenerate --all --only '^full-ensemble-continuum-inputs$'");
+  t.set_meta("ensemble", std::to_string(R) + " replicates x " + std::to_string(sc.integer("shear.oscillations")) +
+                             " oscillations of the embedded oscillating-shear scene, seed " + std::to_string(kDefaultSeed) +
+                             " (same runs as `cohbench shear --replicate K`), in " + dir.string());
+  std::string cs;
+  for (const auto& c : commits) cs += (cs.empty() ? "" : " ") + c;
+  t.set_meta("replicate_commits", cs);
+  return t;
+}
