@@ -141,6 +141,8 @@ class ShearRun {
     const auto wall0 = Clock::now();
     const std::int64_t steps0 = sys_.steps();
     const std::int64_t K = plan_.sample_steps;
+    if (sys_.steps() < plan_.total_steps && (run_commits_.empty() || run_commits_.back() != build_commit()))
+      run_commits_.push_back(build_commit());  // this build advances the run
     bool stopped = false;
     if (samples_ == 0) sample();  // t = 0: the initial partition (no statistics yet, see sample())
     while (sys_.steps() + K <= plan_.total_steps) {
@@ -228,7 +230,8 @@ class ShearRun {
   Json stats_json() const {
     Json j;
     j["format"] = "cohbench-shear-stats/1";
-    j["commit"] = build_commit();
+    j["commit"] = build_commit();   // the build that wrote this file
+    j["run_commits"] = run_commits_;  // the builds that advanced the run (a resumed run: several)
     j["date"] = utc_timestamp();
     j["seed"] = opt_.seed;
     j["replicate"] = opt_.replicate;
@@ -307,6 +310,7 @@ class ShearRun {
     j["samples"] = samples_;
     j["cumulative"] = cum_;
     j["wall_s"] = wall_s_;
+    j["run_commits"] = run_commits_;
     j["dem"] = dem_state_to_json(sys_.state());
     j["events"] = tracker_.state();
     j["labels"] = Json{{"particle_labels", labels_.particle_labels()}, {"next", labels_.next_label()}};
@@ -325,6 +329,8 @@ class ShearRun {
     if (cum.size() != cum_.size()) throw InvalidParameter("checkpoint: cumulative counters malformed");
     std::copy(cum.begin(), cum.end(), cum_.begin());
     wall_s_ = j.at("wall_s").get<double>();
+    // (checkpoints written before run_commits existed carry none: the list then starts empty)
+    if (j.contains("run_commits")) run_commits_ = j.at("run_commits").get<std::vector<std::string>>();
     sys_.set_state(dem_state_from_json(j.at("dem")));
     tracker_.restore(j.at("events"));
     labels_.restore(j.at("labels").at("particle_labels").get<std::vector<std::uint64_t>>(),
@@ -352,6 +358,7 @@ class ShearRun {
   ShearStatistics stats_;
   Table series_;
   std::int64_t samples_ = 0;
+  std::vector<std::string> run_commits_;  // builds that advanced the run, in order
   Snapshot snap_;      // per-sample scratch (contents valid only inside sample())
   Agglomerates agg_;
   UnionFind uf_;

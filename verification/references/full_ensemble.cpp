@@ -84,7 +84,25 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   sc.validate();
   const int R = static_cast<int>(sc.integer("shear.replicates"));
   const auto dir = ensemble_dir();
-  for (int k = 0; k < R; ++k) check_existing(sc, k, dir / ("r" + std::to_string(k)));
+  // The builds that made the runs: read before any resume rewrites stats.json (a finished run of
+  // a build without `run_commits` is known only by the `commit` of its own stats.json).
+  std::vector<std::string> commits;
+  auto note_commits = [&](const Json& doc) {
+    std::vector<std::string> cs;
+    if (doc.contains("run_commits")) cs = doc.at("run_commits").get<std::vector<std::string>>();
+    if (cs.empty()) cs.push_back(doc.value("commit", std::string("unknown")));
+    for (const auto& c : cs)
+      if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
+  };
+  std::vector<bool> had_stats(static_cast<std::size_t>(R), false);
+  for (int k = 0; k < R; ++k) {
+    const auto rk = dir / ("r" + std::to_string(k));
+    check_existing(sc, k, rk);
+    if (std::filesystem::exists(rk / "stats.json")) {
+      note_commits(Json::parse(read_file(rk / "stats.json")));
+      had_stats[static_cast<std::size_t>(k)] = true;
+    }
+  }
   std::filesystem::create_directories(dir);
   const int jobs = std::max(1, std::min<int>(R, static_cast<int>(std::thread::hardware_concurrency())));
   std::atomic<int> next{0}, done{0};
@@ -111,13 +129,10 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   std::vector<extraction::ReplicateStats> reps;
-  std::vector<std::string> commits;  // the builds that ran the replicates (may predate this one)
   for (int k = 0; k < R; ++k) {
     const auto path = dir / ("r" + std::to_string(k)) / "stats.json";
     reps.push_back(extraction::read_replicate_stats(path));
-    const Json doc = Json::parse(read_file(path));  // (already validated by read_replicate_stats)
-    const std::string c = doc.value("commit", std::string("unknown"));
-    if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
+    if (!had_stats[static_cast<std::size_t>(k)]) note_commits(Json::parse(read_file(path)));
   }
   extraction::ExtractionParams p = extraction::extraction_params(sc);
   p.seed = kDefaultSeed;
