@@ -895,6 +895,9 @@ InitialState initial_state(const scene::Scene& s) {
   init.particles = static_cast<int>(s.integer("dem.particles"));
   init.diameter_m = s.real("particle.diameter");
   init.density_kg_m3 = s.real("particle.density");
+  const double rate0 = s.reals("shear.rates").front();
+  if (rate0 > 0.0)  // (at rest the engine's fixed fallback speed applies)
+    init.random_velocity_m_s = s.real("shear.initial_random_fraction") * rate0 * init.diameter_m;
   return init;
 }
 

@@ -168,7 +168,7 @@ double hertz_contact_time(double radius_m, double mass_kg, double youngs_modulus
 /// DemConfig from the oscillating-shear scene (dt = t_c / dem.steps_per_contact_time; refuses
 /// dt > t_c/10 unless dem.allow_underresolved_dt). Throws InvalidParameter.
 DemConfig dem_config(const scene::Scene& s);
-/// InitialState from the scene (N, d_1, rho_s).
+/// InitialState from the scene (N, d_1, rho_s, and the random velocity from shear.initial_random_fraction).
 InitialState initial_state(const scene::Scene& s);
 
 class DemSystem {

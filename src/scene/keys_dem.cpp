@@ -22,6 +22,11 @@ void declare_dem_keys(Schema& s) {
   s.real_list("shear.durations", {1.0, 1.0}, "s", Range::positive(), 1, 1000,
               "duration of each step in shear.rates (Sec. 2.1.1: 1 s intervals)", shear);
   s.integer("shear.oscillations", 5, Range::at_least(1), "number of oscillations per replicate (Sec. 2.1.3)", shear);
+  s.real("shear.initial_random_fraction", 0.01, "-", Range::closed(0.0, 1e4),
+         "initial random velocity: standard deviation of each component as a fraction of gamma_dot_0 d (0.01: the "
+         "cold start of the issue, whose first 75 1/s interval forms one box-spanning agglomerate, docs/theory-dem.md "
+         "sec. 5; about 4.6 starts near the steady 75 1/s temperature)",
+         shear);
   s.integer("shear.replicates", 10, Range::at_least(1), "replicates in the paper's ensemble (Sec. 2.1.3)", shear);
   // Observers and outputs of `cohbench shear` (owned by the observers room, src/dem/shear_run.h).
   s.real("shear.sample_contact_times", 0.1, "-", Range::open_closed(0.0, 0.1),
