@@ -8,7 +8,8 @@
 //   seq 0 9 | xargs -P "$(nproc)" -I{} cohbench shear --replicate {} --threads 1 --out DIR/r{}
 // (default seed): each is run, resumed from its checkpoint, or — when DIR/r{k} holds a finished
 // run of the same scene, seed and replicate — reused. DIR is $COHBENCH_ENSEMBLE_DIR, default
-// runs/full-ensemble. One replicate per hardware thread. About 15 min per replicate on one core
+// runs/full-ensemble. One replicate per hardware thread. With COHBENCH_ENSEMBLE_FINISHED_ONLY=1
+// only the replicates already finished there are merged (nothing is run) and the table says so. About 15 min per replicate on one core
 // of the 2-core development VM (README).
 //
 // Run: cohbench reference regenerate --all --only '^full-ensemble-continuum-inputs$'
@@ -94,22 +95,35 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
     for (const auto& c : cs)
       if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
   };
+  // COHBENCH_ENSEMBLE_FINISHED_ONLY=1: merge only the replicates already finished in dir, run
+  // nothing (a partial ensemble, labelled as such in the table; see docs/reference-data.md).
+  const char* fo = std::getenv("COHBENCH_ENSEMBLE_FINISHED_ONLY");
+  const bool finished_only = fo != nullptr && std::string(fo) == "1";
+  std::vector<int> use;
   std::vector<bool> had_stats(static_cast<std::size_t>(R), false);
   for (int k = 0; k < R; ++k) {
     const auto rk = dir / ("r" + std::to_string(k));
     check_existing(sc, k, rk);
+    if (finished_only) {
+      if (!std::filesystem::exists(rk / dem::kCheckpointFile) || !dem::read_checkpoint(rk).value("finished", false))
+        continue;
+    }
+    use.push_back(k);
     if (std::filesystem::exists(rk / "stats.json")) {
       note_commits(Json::parse(read_file(rk / "stats.json")));
       had_stats[static_cast<std::size_t>(k)] = true;
     }
   }
+  if (finished_only && use.size() < 2)
+    throw InvalidParameter("COHBENCH_ENSEMBLE_FINISHED_ONLY=1: " + std::to_string(use.size()) + " finished replicate(s) in " +
+                           dir.string() + "; at least 2 are needed for intervals over replicates");
   std::filesystem::create_directories(dir);
   const int jobs = std::max(1, std::min<int>(R, static_cast<int>(std::thread::hardware_concurrency())));
   std::atomic<int> next{0}, done{0};
   std::mutex mu;
   std::exception_ptr failure;
   auto worker = [&] {
-    for (int k = next++; k < R; k = next++) {
+    for (int k = next++; k < R && !finished_only; k = next++) {
       {
         std::lock_guard<std::mutex> lock(mu);
         if (failure) return;  // stop taking replicates after a failure
@@ -129,7 +143,7 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   std::vector<extraction::ReplicateStats> reps;
-  for (int k = 0; k < R; ++k) {
+  for (int k : use) {
     const auto path = dir / ("r" + std::to_string(k)) / "stats.json";
     reps.push_back(extraction::read_replicate_stats(path));
     if (!had_stats[static_cast<std::size_t>(k)]) note_commits(Json::parse(read_file(path)));
@@ -138,7 +152,13 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   p.seed = kDefaultSeed;
   const auto x = extraction::extract_continuum_inputs(reps, p);
   Table t = extraction::to_table(x, "cohbench reference regenerate --all --only '^full-ensemble-continuum-inputs$'");
-  t.set_meta("ensemble", std::to_string(R) + " replicates x " + std::to_string(sc.integer("shear.oscillations")) +
+  std::string ids;
+  for (int k : use) ids += (ids.empty() ? "r" : " r") + std::to_string(k);
+  const std::string count = static_cast<int>(use.size()) == R
+                                ? std::to_string(R) + " replicates"
+                                : "PARTIAL: " + std::to_string(use.size()) + " of the " + std::to_string(R) +
+                                      " replicates (finished-only mode: " + ids + ")";
+  t.set_meta("ensemble", count + " x " + std::to_string(sc.integer("shear.oscillations")) +
                              " oscillations of the embedded oscillating-shear scene, seed " + std::to_string(kDefaultSeed) +
                              " (same runs as `cohbench shear --replicate K`), in " + dir.string());
   std::string cs;
