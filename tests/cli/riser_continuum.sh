@@ -19,4 +19,14 @@ assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.9 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "eps 0.9 must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.01 --sweep >/dev/null 2>&1; [ $? -eq 2 ] || { echo "both modes must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs /nonexistent.csv --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "bad file must exit 2"; fail=1; }
+# The shipped full-ensemble table (censored cells, infinite bounds) carries its ensemble provenance
+# and drives the riser to a conserving steady state.
+full="$src/reference-data/full-ensemble-continuum-inputs.csv"
+{ grep -q '^# ensemble: ' "$full" && grep -q '^# replicate_commits: ' "$full"; } || { echo "full-ensemble table lacks its provenance"; fail=1; }
+outf=$("$cli" riser-continuum --inputs "$full" --eps-s 0.0125 --json 2>/dev/null) || { echo "full-ensemble table not readable"; fail=1; }
+echo "$outf" | python3 -c "
+import json,sys; d=json.load(sys.stdin)
+assert len(d['phi']) == 5 and abs(sum(d['phi']) - 1) < 1e-12, d['phi']
+assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
+" || { echo "full-ensemble riser values wrong"; fail=1; }
 exit $fail
