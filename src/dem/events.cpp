@@ -102,10 +102,8 @@ void EventTracker::enforce_closure(double t, const Agglomerates& agg) {
     changed = false;
     for (std::size_t c = 0; c < agg.count(); ++c) {
       const auto& mem = agg.members[c];
-      const std::int64_t e0 = episode_of_[mem.front()];
-      bool uniform = true;  // all free, or all in one episode: nothing to close (the common case)
-      for (auto p : mem) uniform = uniform && episode_of_[p] == e0;
-      if (uniform) continue;
+      // all free, or all in one episode: nothing to close (the common case)
+      if (same_for_all(mem, episode_of_)) continue;
       std::set<std::uint64_t> eps;
       std::vector<std::uint32_t> free;
       for (auto p : mem) {
@@ -137,10 +135,7 @@ void EventTracker::observe(double t, const Agglomerates& agg) {
     for (std::size_t c = 0; c < agg.count(); ++c) {
       const auto& mem = agg.members[c];
       if (episode_of_[mem.front()] >= 0) continue;  // wholly inside an episode (invariant)
-      const auto par0 = prev_comp_[mem.front()];
-      bool one_parent = true;  // the common case: no new contact in this agglomerate
-      for (auto p : mem) one_parent = one_parent && prev_comp_[p] == par0;
-      if (one_parent) continue;
+      if (same_for_all(mem, prev_comp_)) continue;  // one parent: no new contact (the common case)
       std::set<std::uint32_t> parents;
       for (auto p : mem) parents.insert(prev_comp_[p]);
       if (parents.size() < 2) continue;
@@ -177,10 +172,7 @@ void EventTracker::observe(double t, const Agglomerates& agg) {
       if (started[x]) continue;
       const auto& mem = prev_members_[x];
       if (mem.size() < 2) continue;
-      const auto c0 = agg.component[mem.front()];
-      bool whole = true;  // the common case: still one piece
-      for (auto p : mem) whole = whole && agg.component[p] == c0;
-      if (whole) continue;
+      if (same_for_all(mem, agg.component)) continue;  // still one piece (the common case)
       bool all_free = true;
       std::map<std::uint32_t, int> pieces;
       for (auto p : mem) {

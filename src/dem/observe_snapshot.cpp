@@ -89,11 +89,8 @@ const std::vector<std::uint64_t>& PersistentLabels::update(const Agglomerates& n
     std::vector<std::uint64_t> labs;
     for (std::size_t c = 0; c < nc; ++c) {
       const auto& mem = now.members[c];
-      const std::uint64_t l0 = particle_label_[mem.front()];
-      bool uniform = true;
-      for (auto p : mem) uniform = uniform && particle_label_[p] == l0;
-      if (uniform) {  // the common case (no merge or split since the last sample)
-        best[c] = {l0, mem.size()};
+      if (same_for_all(mem, particle_label_)) {  // the common case (no merge or split since the last sample)
+        best[c] = {particle_label_[mem.front()], mem.size()};
         continue;
       }
       labs.clear();

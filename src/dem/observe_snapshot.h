@@ -53,6 +53,16 @@ inline double streaming_velocity_x(double shear_rate_s, double box_length_m, dou
 /// engine's dem::minimum_image (one implementation). k_y: the y image shift of r_b (box units).
 Vec3 le_minimum_image(const Vec3& ra, const Vec3& rb, double box_length_m, double offset_m, int* ky_out = nullptr);
 
+/// True when key[p] is the same for every member p (members non-empty): the common "nothing
+/// changed for this agglomerate" test of the per-sample observers.
+template <class Key>
+bool same_for_all(const std::vector<std::uint32_t>& members, const std::vector<Key>& key) {
+  const Key k0 = key[members.front()];
+  for (auto p : members)
+    if (key[p] != k0) return false;
+  return true;
+}
+
 /// Disjoint-set forest (union by size, path halving). Element ids 0..n-1.
 class UnionFind {
  public:

@@ -371,8 +371,8 @@ bool DemSystem::needs_rebuild() const {
   // across the sheared faces follow the same bound (their offset moves exactly with the
   // streaming), so the LE offset needs no separate term. Rebuild when
   //   2 p_max + Gamma r_list >= skin  (with a 1% margin for the O(dt) step error).
-  const double m1 = max_path_, m2 = max_path_;  // p_i + p_j <= 2 max p <= 2 max_path_
-  return (m1 + m2 + strain_since_build_ * list_cutoff_) * kRebuildSafety >= skin_;
+  // p_i + p_j <= 2 max p <= 2 max_path_
+  return (2.0 * max_path_ + strain_since_build_ * list_cutoff_) * kRebuildSafety >= skin_;
 }
 
 // ---------------------------------------------------------------------------------------------
