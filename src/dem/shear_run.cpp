@@ -329,8 +329,11 @@ class ShearRun {
     if (cum.size() != cum_.size()) throw InvalidParameter("checkpoint: cumulative counters malformed");
     std::copy(cum.begin(), cum.end(), cum_.begin());
     wall_s_ = j.at("wall_s").get<double>();
-    // (checkpoints written before run_commits existed carry none: the list then starts empty)
+    // Checkpoints written before run_commits existed carry none (or, rewritten by a build that
+    // resumed them when finished, an empty list): the builds that advanced the run so far are then
+    // unknown, which the list says instead of dropping them.
     if (j.contains("run_commits")) run_commits_ = j.at("run_commits").get<std::vector<std::string>>();
+    if (run_commits_.empty()) run_commits_.push_back(kUnrecordedCommit);
     sys_.set_state(dem_state_from_json(j.at("dem")));
     tracker_.restore(j.at("events"));
     labels_.restore(j.at("labels").at("particle_labels").get<std::vector<std::uint64_t>>(),
@@ -379,6 +382,17 @@ ShearRunResult run_shear(const scene::Scene& scene, const ShearRunOptions& opt, 
 
 ShearRunResult resume_shear(const std::filesystem::path& dir, const ShearRunOptions& opt, ProgressSink* progress) {
   const Json cp = read_checkpoint(dir);
+  // A finished run is returned as written: nothing is rerun and nothing is rewritten, so its
+  // stats.json keeps the commit and run_commits of the builds that made it.
+  if (cp.value("finished", false) && std::filesystem::exists(dir / "stats.json") &&
+      std::filesystem::exists(dir / "summary.json")) {
+    ShearRunResult r;
+    r.finished = true;
+    r.stats = Json::parse(read_file(dir / "stats.json"));
+    r.summary = Json::parse(read_file(dir / "summary.json"));
+    r.summary["already_finished"] = true;  // (the returned summary only; the file is untouched)
+    return r;
+  }
   scene::Scene sc = scene::Scene::embedded(cp.at("scene_name").get<std::string>());
   sc.apply_toml(cp.at("scene_toml").get<std::string>(), (dir / kCheckpointFile).string());
   sc.validate();

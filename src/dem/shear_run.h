@@ -51,8 +51,12 @@ struct ShearRunResult {
 /// NumericalFailure if the engine fails.
 ShearRunResult run_shear(const scene::Scene& scene, const ShearRunOptions& opt, ProgressSink* progress = nullptr);
 
+/// `run_commits` entry for the builds that advanced a run before checkpoints recorded them.
+inline constexpr const char* kUnrecordedCommit = "unrecorded";
+
 /// Continues the run saved in dir/checkpoint.json (its scene, seed and replicate; threads and
-/// stop_after_steps from `opt`, out_dir = dir). A finished run returns its results unchanged.
+/// stop_after_steps from `opt`, out_dir = dir). A finished run (checkpoint finished, stats.json and
+/// summary.json present) returns the results read from its files and rewrites nothing.
 ShearRunResult resume_shear(const std::filesystem::path& dir, const ShearRunOptions& opt,
                             ProgressSink* progress = nullptr);
 

@@ -46,4 +46,36 @@ for k in ["intervals", "daughters", "steps", "restructuring_breakages", "fractio
     assert sa[k] == sb[k], "stats field %s differs" % k
 PY
 then echo "FAIL: resumed run differs from the uninterrupted one"; fails=$((fails + 1)); fi
+# run_commits: one entry (this build) for a run made and resumed by the same build.
+checks=$((checks + 1))
+if ! python3 - "$TMP/a" "$TMP/b" <<'PY'
+import json, sys
+for d in sys.argv[1:]:
+    s = json.load(open(d + "/stats.json")); c = json.load(open(d + "/checkpoint.json"))
+    assert s["run_commits"] == [s["commit"]], (d, s["run_commits"], s["commit"])
+    assert c["run_commits"] == s["run_commits"], (d, c["run_commits"])
+PY
+then echo "FAIL: run_commits of a one-build run"; fails=$((fails + 1)); fi
+# Resuming a finished run reruns nothing and rewrites nothing (its provenance is kept).
+cp -r "$TMP/a" "$TMP/a0"
+expect_rc 0 "resume of a finished run" -- "$CLI" shear --resume "$TMP/a" --json
+expect_grep "$TMP/out" '"already_finished": true' "resume of a finished run says so"
+for f in stats.json summary.json checkpoint.json timeseries.csv; do
+  checks=$((checks + 1))
+  cmp -s "$TMP/a0/$f" "$TMP/a/$f" || { echo "FAIL: resume of a finished run rewrote $f"; fails=$((fails + 1)); }
+done
+# A checkpoint from before run_commits existed: the earlier builds are listed as unrecorded.
+expect_rc 0 "stopped run (old checkpoint)" -- "$CLI" shear --quick --out "$TMP/c" --seed 7 --stop-after-steps 3000
+python3 - "$TMP/c/checkpoint.json" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1])); del c["run_commits"]; json.dump(c, open(sys.argv[1], "w"))
+PY
+expect_rc 0 "resume of an old checkpoint" -- "$CLI" shear --resume "$TMP/c"
+checks=$((checks + 1))
+if ! python3 - "$TMP/c/stats.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["run_commits"] == ["unrecorded", s["commit"]], s["run_commits"]
+PY
+then echo "FAIL: run_commits of a resumed pre-run_commits checkpoint"; fails=$((fails + 1)); fi
 finish

@@ -9,8 +9,9 @@
 // (default seed): each is run, resumed from its checkpoint, or — when DIR/r{k} holds a finished
 // run of the same scene, seed and replicate — reused. DIR is $COHBENCH_ENSEMBLE_DIR, default
 // runs/full-ensemble. One replicate per hardware thread. With COHBENCH_ENSEMBLE_FINISHED_ONLY=1
-// only the replicates already finished there are merged (nothing is run) and the table says so. About 15 min per replicate on one core
-// of the 2-core development VM (README).
+// only the replicates already finished there are merged (nothing is run) and the table says so.
+// Cost measured on the 2-core development VM: 18-21 CPU-minutes per replicate, about 45 for one
+// whose cold-start agglomerate never breaks (README, docs/theory-extraction.md).
 //
 // Run: cohbench reference regenerate --all --only '^full-ensemble-continuum-inputs$'
 #include <algorithm>
@@ -85,22 +86,11 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   sc.validate();
   const int R = static_cast<int>(sc.integer("shear.replicates"));
   const auto dir = ensemble_dir();
-  // The builds that made the runs: read before any resume rewrites stats.json (a finished run of
-  // a build without `run_commits` is known only by the `commit` of its own stats.json).
-  std::vector<std::string> commits;
-  auto note_commits = [&](const Json& doc) {
-    std::vector<std::string> cs;
-    if (doc.contains("run_commits")) cs = doc.at("run_commits").get<std::vector<std::string>>();
-    if (cs.empty()) cs.push_back(doc.value("commit", std::string("unknown")));
-    for (const auto& c : cs)
-      if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
-  };
   // COHBENCH_ENSEMBLE_FINISHED_ONLY=1: merge only the replicates already finished in dir, run
   // nothing (a partial ensemble, labelled as such in the table; see docs/reference-data.md).
   const char* fo = std::getenv("COHBENCH_ENSEMBLE_FINISHED_ONLY");
   const bool finished_only = fo != nullptr && std::string(fo) == "1";
   std::vector<int> use;
-  std::vector<bool> had_stats(static_cast<std::size_t>(R), false);
   for (int k = 0; k < R; ++k) {
     const auto rk = dir / ("r" + std::to_string(k));
     check_existing(sc, k, rk);
@@ -109,10 +99,6 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
         continue;
     }
     use.push_back(k);
-    if (std::filesystem::exists(rk / "stats.json")) {
-      note_commits(Json::parse(read_file(rk / "stats.json")));
-      had_stats[static_cast<std::size_t>(k)] = true;
-    }
   }
   if (finished_only && use.size() < 2)
     throw InvalidParameter("COHBENCH_ENSEMBLE_FINISHED_ONLY=1: " + std::to_string(use.size()) + " finished replicate(s) in " +
@@ -142,11 +128,18 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  // The builds that advanced the runs (a resumed run: several; resuming a finished run rewrites
+  // nothing, so these are the builds that made it).
   std::vector<extraction::ReplicateStats> reps;
+  std::vector<std::string> commits;
   for (int k : use) {
     const auto path = dir / ("r" + std::to_string(k)) / "stats.json";
     reps.push_back(extraction::read_replicate_stats(path));
-    if (!had_stats[static_cast<std::size_t>(k)]) note_commits(Json::parse(read_file(path)));
+    const Json doc = Json::parse(read_file(path));
+    auto cs = doc.value("run_commits", std::vector<std::string>{});
+    if (cs.empty()) cs.push_back(doc.value("commit", std::string(dem::kUnrecordedCommit)));
+    for (const auto& c : cs)
+      if (std::find(commits.begin(), commits.end(), c) == commits.end()) commits.push_back(c);
   }
   extraction::ExtractionParams p = extraction::extraction_params(sc);
   p.seed = kDefaultSeed;
