@@ -113,6 +113,7 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   for (double time : {0.0, 0.5, 1.0, 1.5}) {
     t.theta_particle_m2_s2 = time;  // 0, 0.5 | 1, 1.5
     t.T_particle_J = 2 * time;
+    t.particles_above_S = time < 1.0 ? 3 : 0;  // 3 of the 4 particles above S in interval 0 only
     st.add_sample(time, t, Agglomerates{});
   }
   st.add_episode({Outcome::Agglomeration, 1, 1, 0.2, 0.3, {}});
@@ -138,6 +139,13 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   EXPECT_EQ(d["singlet_only"].get<int>(), 1);
   EXPECT_EQ(d["fragment_size_counts"][0].get<int>(), 4);
   EXPECT_EQ(d["fragment_size_counts"][1].get<int>(), 1);
+  // Per interval: the daughters of the breakages that started there, the fraction above S of its
+  // samples; summed over intervals they are the whole-run figures.
+  EXPECT_EQ(j[0]["daughters"]["breakages"].get<int>(), 0);
+  EXPECT_EQ(j[1]["daughters"].dump(), d.dump());
+  EXPECT_DOUBLE_EQ(j[0]["fraction_particles_above_S"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(j[1]["fraction_particles_above_S"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(st.fraction_particles_above_S(), 0.375);
   // Window [1, 2) in two blocks: block means 1 and 1.5 -> mean 1.25, stderr = 0.25.
   const auto w = st.theta_window();
   EXPECT_DOUBLE_EQ(w.mean, 1.25);
@@ -148,6 +156,26 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   back.restore(Json::parse(st.state().dump()));
   EXPECT_EQ(back.intervals_json().dump(), j.dump());
   EXPECT_EQ(back.daughters_json().dump(), d.dump());
+  // A checkpoint from before the per-interval daughters: whole-run figures kept, per-interval
+  // ones omitted (they would miss the run's first part).
+  Json old_state = Json::parse(st.state().dump());
+  old_state.erase("per_interval_daughters");
+  for (auto& s : old_state["intervals"]) {
+    s.erase("daughters");
+    s.erase("sum_fraction_above");
+  }
+  ShearStatistics old(2, 4, 2.0, 0.5, iv, 1.0, 2.0, 2);
+  old.restore(old_state);
+  EXPECT_EQ(old.daughters_json().dump(), d.dump());
+  EXPECT_DOUBLE_EQ(old.fraction_particles_above_S(), 0.375);
+  for (const auto& x : old.intervals_json()) {
+    EXPECT_FALSE(x.contains("daughters"));
+    EXPECT_FALSE(x.contains("fraction_particles_above_S"));
+  }
+  // ... and the checkpoint it writes says so, so a second resume keeps them omitted.
+  ShearStatistics again(2, 4, 2.0, 0.5, iv, 1.0, 2.0, 2);
+  again.restore(Json::parse(old.state().dump()));
+  EXPECT_FALSE(again.intervals_json()[0].contains("daughters"));
 }
 
 TEST(DemStatistics, RejectsBadConstruction) {

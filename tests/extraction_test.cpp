@@ -36,6 +36,16 @@ SyntheticTruth two_size_truth(int intervals = 2) {
   return t;
 }
 
+/// n synthetic replicates k = 0..n-1 of truth t, replicate k drawn from make_rng(seed, k).
+std::vector<ReplicateStats> synthetic_reps(const SyntheticTruth& t, int n, std::uint64_t seed) {
+  std::vector<ReplicateStats> reps;
+  for (int k = 0; k < n; ++k) {
+    Rng rng = make_rng(seed, static_cast<std::uint64_t>(k));
+    reps.push_back(synthetic_replicate(t, rng, k, seed));
+  }
+  return reps;
+}
+
 ExtractionParams ideal_params(int resamples = 400) {
   ExtractionParams p;
   p.bootstrap_resamples = resamples;
@@ -227,11 +237,7 @@ TEST(ExtractionCensoring, ZeroCountsGiveBoundsNeverASilentZero) {
 
 TEST(ExtractionBootstrap, DeterministicPerSeedAndBracketsThePoint) {
   SyntheticTruth t = two_size_truth();
-  std::vector<ReplicateStats> reps;
-  for (int k = 0; k < 6; ++k) {
-    Rng rng = make_rng(11, k);
-    reps.push_back(synthetic_replicate(t, rng, k, 11));
-  }
+  std::vector<ReplicateStats> reps = synthetic_reps(t, 6, 11);
   ExtractionParams p = ideal_params(300);
   const auto a = extract_continuum_inputs(reps, p);
   const auto b = extract_continuum_inputs(reps, p);
@@ -254,11 +260,7 @@ TEST(ExtractionBootstrap, DeterministicPerSeedAndBracketsThePoint) {
 TEST(ExtractionPerInterval, AgreesWithPooledWhenTheTemperatureIsConstant) {
   SyntheticTruth t = two_size_truth();
   for (auto& iv : t.intervals) iv.theta_m2_s2 = {1e-3, 6e-4};
-  std::vector<ReplicateStats> reps;
-  for (int k = 0; k < 4; ++k) {
-    Rng rng = make_rng(21, k);
-    reps.push_back(synthetic_replicate(t, rng, k, 21));
-  }
+  std::vector<ReplicateStats> reps = synthetic_reps(t, 4, 21);
   ExtractionParams p = ideal_params(0);
   const auto pooled = extract_continuum_inputs(reps, p);
   p.averaging = Averaging::PerInterval;
@@ -271,11 +273,7 @@ TEST(ExtractionPerInterval, AgreesWithPooledWhenTheTemperatureIsConstant) {
 
 TEST(ExtractionDiscard, DropsLeadingIntervalsAndRefusesDroppingAll) {
   SyntheticTruth t = two_size_truth();
-  std::vector<ReplicateStats> reps;
-  for (int k = 0; k < 3; ++k) {
-    Rng rng = make_rng(41, k);
-    reps.push_back(synthetic_replicate(t, rng, k, 41));
-  }
+  std::vector<ReplicateStats> reps = synthetic_reps(t, 3, 41);
   ExtractionParams p = ideal_params(0);
   const auto all = extract_continuum_inputs(reps, p);
   const int n_iv = static_cast<int>(reps.front().intervals.size());
@@ -302,13 +300,62 @@ TEST(ExtractionDiscard, DropsLeadingIntervalsAndRefusesDroppingAll) {
   }
 }
 
+TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenRecorded) {
+  SyntheticTruth t = two_size_truth();
+  std::vector<ReplicateStats> reps = synthetic_reps(t, 3, 43);
+  // Per-interval figures: interval 0 (the cold start) has clustered particles and breakages
+  // into doublets, interval 1 none above S and singlet-only breakages.
+  for (auto& r : reps) {
+    ASSERT_EQ(r.intervals.size(), 2u);
+    r.intervals[0].has_daughters = r.intervals[1].has_daughters = true;
+    r.intervals[0].daughters = {10, 2};
+    r.intervals[0].fraction_particles_above_S = 0.5;
+    r.intervals[1].daughters = {30, 30};
+    r.intervals[1].fraction_particles_above_S = 0.0;
+    r.daughters = {40, 32};  // the whole-run figures the per-interval ones sum to
+    r.fraction_particles_above_S = 0.25;  // equal sampled times
+  }
+  ExtractionParams p = ideal_params(50);
+  const auto all = extract_continuum_inputs(reps, p);
+  EXPECT_EQ(all.daughters_scope, "all intervals");
+  EXPECT_EQ(all.daughter_breakages, 120);
+  EXPECT_DOUBLE_EQ(all.singlet_only_breakage_fraction.value, 96.0 / 120.0);
+  EXPECT_DOUBLE_EQ(all.fraction_particles_above_S.value, 0.25);
+  p.discard_intervals = 1;
+  const auto kept = extract_continuum_inputs(reps, p);
+  EXPECT_EQ(kept.daughters_scope, "kept intervals");
+  EXPECT_EQ(kept.daughter_breakages, 90);
+  EXPECT_EQ(kept.singlet_only_breakage_fraction.value, 1.0);
+  EXPECT_EQ(kept.singlet_only_breakage_fraction.censor, Censor::LowerBound);
+  EXPECT_EQ(kept.fraction_particles_above_S.value, 0.0);
+  // One run without per-interval figures: the whole-run ones for all, and a note says so.
+  reps[1].intervals[0].has_daughters = false;
+  const auto whole = extract_continuum_inputs(reps, p);
+  EXPECT_EQ(whole.daughters_scope, "whole run");
+  EXPECT_EQ(whole.daughter_breakages, 120);
+  EXPECT_DOUBLE_EQ(whole.fraction_particles_above_S.value, 0.25);
+  bool noted = false;
+  for (const auto& n : whole.notes) noted = noted || n.find("whole-run") != std::string::npos;
+  EXPECT_TRUE(noted);
+  // The reader takes the per-interval keys of stats.json and checks them.
+  Json doc = to_stats_json(reps[0]);
+  doc["intervals"][1]["daughters"] = Json{{"breakages", 3}, {"singlet_only", 2}};
+  doc["intervals"][1]["fraction_particles_above_S"] = 0.125;
+  const ReplicateStats back = parse_replicate_stats(doc, "mem");
+  EXPECT_FALSE(back.intervals[0].has_daughters);
+  EXPECT_TRUE(back.intervals[1].has_daughters);
+  EXPECT_EQ(back.intervals[1].daughters.singlet_only, 2);
+  EXPECT_EQ(back.intervals[1].fraction_particles_above_S, 0.125);
+  doc["intervals"][1]["daughters"]["singlet_only"] = 4;
+  EXPECT_THROW(parse_replicate_stats(doc, "mem"), InvalidParameter);
+  doc["intervals"][1]["daughters"]["singlet_only"] = 2;
+  doc["intervals"][1]["fraction_particles_above_S"] = 1.5;
+  EXPECT_THROW(parse_replicate_stats(doc, "mem"), InvalidParameter);
+}
+
 TEST(ExtractionOutput, TableAndJsonCarryTheContractColumnsAndKeys) {
   SyntheticTruth t = two_size_truth();
-  std::vector<ReplicateStats> reps;
-  for (int k = 0; k < 3; ++k) {
-    Rng rng = make_rng(31, k);
-    reps.push_back(synthetic_replicate(t, rng, k, 31));
-  }
+  std::vector<ReplicateStats> reps = synthetic_reps(t, 3, 31);
   const auto x = extract_continuum_inputs(reps, ideal_params(50));
   const Table tab = to_table(x, "test");
   for (const char* c : {"i", "j", "v_a_crit_m_s", "v_b_crit_m_s", "d_coll_m", "v_a_crit_lo_m_s", "d_coll_hi_m",

@@ -28,12 +28,43 @@ ShearStatistics::ShearStatistics(int max_size, std::size_t particles, double box
     iv.sum_theta_size.assign(S_, 0.0);
     iv.sum_T_size.assign(S_, 0.0);
     iv.agg_samples_size.assign(S_, 0);
+    iv.daughters.fragment_counts.assign(S_, 0);
     iv_.push_back(std::move(iv));
   }
   block_sum_theta_.assign(blocks_, 0.0);
   block_sum_T_.assign(blocks_, 0.0);
   block_n_.assign(blocks_, 0);
-  fragment_counts_.assign(S_, 0);
+  daughters_.fragment_counts.assign(S_, 0);
+}
+
+void Daughters::add(const std::vector<int>& fragments, int max_size) {
+  ++breakages;
+  bool singlets = true;
+  for (int f : fragments) {
+    singlets = singlets && f == 1;
+    if (f <= max_size)
+      ++fragment_counts[static_cast<std::size_t>(f - 1)];
+    else
+      ++fragments_above_S;
+  }
+  if (singlets) ++singlet_only;
+}
+
+Json Daughters::json() const {
+  return Json{{"breakages", breakages}, {"singlet_only", singlet_only},
+              {"fragment_size_counts", fragment_counts}, {"fragments_above_S", fragments_above_S}};
+}
+
+Json Daughters::state() const {
+  return Json{{"breakages", breakages}, {"singlet_only", singlet_only}, {"fragments_above_S", fragments_above_S},
+              {"fragment_counts", fragment_counts}};
+}
+
+void Daughters::restore(const Json& j) {
+  breakages = j.at("breakages").get<std::uint64_t>();
+  singlet_only = j.at("singlet_only").get<std::uint64_t>();
+  fragments_above_S = j.at("fragments_above_S").get<std::uint64_t>();
+  fragment_counts = j.at("fragment_counts").get<std::vector<std::uint64_t>>();
 }
 
 int ShearStatistics::interval_of(double t) const {
@@ -57,7 +88,9 @@ void ShearStatistics::add_sample(double t, const Temperatures& temps, const Aggl
     iv.sum_T_size[i] += temps.T_by_size_J[i] * static_cast<double>(c);
   }
   ++samples_total_;
-  sum_fraction_above_ += static_cast<double>(temps.particles_above_S) / static_cast<double>(particles_);
+  const double above = static_cast<double>(temps.particles_above_S) / static_cast<double>(particles_);
+  sum_fraction_above_ += above;
+  iv.sum_fraction_above += above;
   if (t >= w0_ && t < w1_) {
     const int b = std::min(blocks_ - 1, static_cast<int>(std::floor((t - w0_) / (w1_ - w0_) * blocks_)));
     block_sum_theta_[b] += temps.theta_particle_m2_s2;
@@ -80,16 +113,8 @@ void ShearStatistics::add_episode(const EpisodeRecord& e) {
     }
   }
   if (e.outcome == Outcome::Breakage) {  // daughter distribution of collision breakages (all sizes)
-    ++breakages_;
-    bool singlets = true;
-    for (int f : e.fragments) {
-      singlets = singlets && f == 1;
-      if (f <= S_)
-        ++fragment_counts_[f - 1];
-      else
-        ++fragments_above_S_;
-    }
-    if (singlets) ++singlet_only_;
+    daughters_.add(e.fragments, S_);
+    iv.daughters.add(e.fragments, S_);
   }
 }
 
@@ -135,15 +160,16 @@ Json ShearStatistics::intervals_json() const {
     j["pairs"] = pairs;
     j["episodes_above_S"] = iv.episodes_above_S;
     j["restructuring_breakages"] = iv.restructurings;
+    if (per_interval_daughters_) {
+      j["fraction_particles_above_S"] = iv.samples ? iv.sum_fraction_above / n : 0.0;
+      j["daughters"] = iv.daughters.json();
+    }
     arr.push_back(std::move(j));
   }
   return arr;
 }
 
-Json ShearStatistics::daughters_json() const {
-  return Json{{"breakages", breakages_}, {"singlet_only", singlet_only_},
-              {"fragment_size_counts", fragment_counts_}, {"fragments_above_S", fragments_above_S_}};
-}
+Json ShearStatistics::daughters_json() const { return daughters_.json(); }
 
 double ShearStatistics::fraction_particles_above_S() const {
   return samples_total_ ? sum_fraction_above_ / static_cast<double>(samples_total_) : 0.0;
@@ -204,17 +230,19 @@ Json ShearStatistics::state() const {
     ivs.push_back(Json{{"samples", iv.samples}, {"sum_theta", iv.sum_theta}, {"sum_T", iv.sum_T},
                        {"sum_theta_size", iv.sum_theta_size}, {"sum_T_size", iv.sum_T_size},
                        {"agg_samples_size", iv.agg_samples_size}, {"pairs", pairs},
-                       {"episodes_above_S", iv.episodes_above_S}, {"restructurings", iv.restructurings}});
+                       {"episodes_above_S", iv.episodes_above_S}, {"restructurings", iv.restructurings},
+                       {"sum_fraction_above", iv.sum_fraction_above}, {"daughters", iv.daughters.state()}});
   }
+  j["per_interval_daughters"] = per_interval_daughters_;
   j["intervals"] = ivs;
   j["block_sum_theta"] = block_sum_theta_;
   j["block_sum_T"] = block_sum_T_;
   j["block_n"] = block_n_;
   j["restructurings"] = restructurings_;
-  j["breakages"] = breakages_;
-  j["singlet_only"] = singlet_only_;
-  j["fragments_above_S"] = fragments_above_S_;
-  j["fragment_counts"] = fragment_counts_;
+  j["breakages"] = daughters_.breakages;  // (flat keys: the checkpoint layout before Daughters)
+  j["singlet_only"] = daughters_.singlet_only;
+  j["fragments_above_S"] = daughters_.fragments_above_S;
+  j["fragment_counts"] = daughters_.fragment_counts;
   j["sum_fraction_above"] = sum_fraction_above_;
   j["samples_total"] = samples_total_;
   return j;
@@ -242,15 +270,21 @@ void ShearStatistics::restore(const Json& j) {
     }
     iv.episodes_above_S = s.at("episodes_above_S").get<std::uint64_t>();
     iv.restructurings = s.at("restructurings").get<std::uint64_t>();
+    // Checkpoints written before the per-interval daughters existed carry none: the run's
+    // per-interval figures would then miss its first part, so they are not written at all.
+    if (s.contains("daughters")) {
+      iv.sum_fraction_above = s.at("sum_fraction_above").get<double>();
+      iv.daughters.restore(s.at("daughters"));
+    } else {
+      per_interval_daughters_ = false;
+    }
   }
+  if (j.contains("per_interval_daughters") && !j.at("per_interval_daughters").get<bool>()) per_interval_daughters_ = false;
   block_sum_theta_ = j.at("block_sum_theta").get<std::vector<double>>();
   block_sum_T_ = j.at("block_sum_T").get<std::vector<double>>();
   block_n_ = j.at("block_n").get<std::vector<std::uint64_t>>();
   restructurings_ = j.at("restructurings").get<std::uint64_t>();
-  breakages_ = j.at("breakages").get<std::uint64_t>();
-  singlet_only_ = j.at("singlet_only").get<std::uint64_t>();
-  fragments_above_S_ = j.at("fragments_above_S").get<std::uint64_t>();
-  fragment_counts_ = j.at("fragment_counts").get<std::vector<std::uint64_t>>();
+  daughters_.restore(j);
   sum_fraction_above_ = j.at("sum_fraction_above").get<double>();
   samples_total_ = j.at("samples_total").get<std::uint64_t>();
 }

@@ -48,6 +48,16 @@ struct WindowMean {
   int blocks = 0;  ///< blocks that held samples
 };
 
+/// Daughter distribution counts of collision breakages (docs/shear-statistics.md `daughters`).
+struct Daughters {
+  std::uint64_t breakages = 0, singlet_only = 0, fragments_above_S = 0;
+  std::vector<std::uint64_t> fragment_counts;  ///< fragments of size 1..S
+  void add(const std::vector<int>& fragments, int max_size);
+  Json json() const;
+  Json state() const;
+  void restore(const Json& j);
+};
+
 class ShearStatistics {
  public:
   /// max_size S >= 1; box_volume [m³] > 0; sample_interval [s] > 0; the summary window
@@ -86,6 +96,8 @@ class ShearStatistics {
     std::map<std::pair<int, int>, PairCounts> pairs;
     std::uint64_t episodes_above_S = 0;
     std::uint64_t restructurings = 0;
+    double sum_fraction_above = 0;  // Σ over samples of (particles in bodies > S) / N
+    Daughters daughters;            // collision breakages that started in the interval
   };
   int interval_of(double t) const;
   WindowMean window(int which) const;
@@ -98,10 +110,13 @@ class ShearStatistics {
   int blocks_;
   std::vector<double> block_sum_theta_, block_sum_T_;
   std::vector<std::uint64_t> block_n_;
-  std::uint64_t restructurings_ = 0, breakages_ = 0, singlet_only_ = 0, fragments_above_S_ = 0;
-  std::vector<std::uint64_t> fragment_counts_;
+  std::uint64_t restructurings_ = 0;
+  Daughters daughters_;
   double sum_fraction_above_ = 0;
   std::uint64_t samples_total_ = 0;
+  /// Per-interval daughters and fraction above S are complete (false after restoring a
+  /// checkpoint written before they were recorded: the intervals then omit them).
+  bool per_interval_daughters_ = true;
 };
 
 }  // namespace cohbench::dem

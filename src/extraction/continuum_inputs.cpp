@@ -456,6 +456,38 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
     }
   }
   x.cells = static_cast<int>(cells.size());
+  // Daughter distribution and fraction of particles above S of each replicate: over the kept
+  // intervals when every run records them per interval (a breakage belongs to the interval in
+  // which its episode started; the fraction is weighted by sampled time), else the whole-run
+  // figures of stats.json, which discard_intervals cannot touch (a note says so).
+  bool per_interval = true;
+  for (const auto& r : reps)
+    for (const auto& iv : r.intervals) per_interval = per_interval && iv.has_daughters;
+  std::vector<DaughterCounts> rep_daughters;
+  std::vector<double> rep_fraction;
+  for (const auto& r : reps) {
+    if (!per_interval) {
+      rep_daughters.push_back(r.daughters);
+      rep_fraction.push_back(r.fraction_particles_above_S);
+      continue;
+    }
+    DaughterCounts d;
+    double ft = 0, t = 0;
+    for (std::size_t k = static_cast<std::size_t>(p.discard_intervals); k < r.intervals.size(); ++k) {
+      const auto& iv = r.intervals[k];
+      d.breakages += iv.daughters.breakages;
+      d.singlet_only += iv.daughters.singlet_only;
+      ft += iv.fraction_particles_above_S * iv.sampled_time_s;
+      t += iv.sampled_time_s;
+    }
+    rep_daughters.push_back(d);
+    rep_fraction.push_back(t > 0 ? ft / t : 0.0);
+  }
+  x.daughters_scope = per_interval ? (p.discard_intervals > 0 ? "kept intervals" : "all intervals") : "whole run";
+  if (!per_interval && p.discard_intervals > 0)
+    x.notes.push_back("daughter distribution and fraction above S are whole-run figures: the stats.json files carry "
+                      "no per-interval ones (runs made before they were recorded), so discard_intervals does not "
+                      "apply to them");
   if (!by_replicate)
     x.notes.push_back("one replicate: bootstrap over shear intervals, which are serially correlated (CIs optimistic)");
   std::vector<Aggregate> units(unit_cells.size());
@@ -508,7 +540,7 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
     for (int q = 0; q < P; ++q) { bva[q].push_back(e[q].v_a); bvb[q].push_back(e[q].v_b); bd[q].push_back(e[q].d); }
     if (by_replicate) {
       double f = 0;
-      for (std::size_t u = 0; u < U; ++u) f += mult[u] * reps[u].fraction_particles_above_S;
+      for (std::size_t u = 0; u < U; ++u) f += mult[u] * rep_fraction[u];
       bfrac.push_back(f / static_cast<double>(U));
     }
     if ((b & 63) == 0) report_progress(progress, static_cast<double>(b) / B, "bootstrap");
@@ -592,10 +624,10 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
 
   // 5. Daughter distribution and the fraction of particles above S.
   double db = 0, ds = 0, fsum = 0;
-  for (const auto& r : reps) {
-    db += r.daughters.breakages;
-    ds += r.daughters.singlet_only;
-    fsum += r.fraction_particles_above_S;
+  for (std::size_t u = 0; u < reps.size(); ++u) {
+    db += rep_daughters[u].breakages;
+    ds += rep_daughters[u].singlet_only;
+    fsum += rep_fraction[u];
   }
   x.daughter_breakages = db;
   if (db > 0) {
@@ -659,6 +691,7 @@ Table to_table(const ContinuumInputs& x, const std::string& generator) {
   const auto& fa = x.fraction_particles_above_S;
   t.set_meta("fraction_particles_above_S", format_number(fa.value) + " [" + format_number(fa.lo) + ", " +
                                                format_number(fa.hi) + "]");
+  t.set_meta("daughters_scope", x.daughters_scope);
   for (const auto& n : x.notes) t.meta.emplace_back("note", n);
   constexpr double kRel = 1e-9;  // regenerated from the same stats.json and seed: deterministic
   t.add_column("i", "-");
@@ -733,6 +766,7 @@ Json to_json(const ContinuumInputs& x) {
               {"daughter_breakages", x.daughter_breakages},
               {"fraction_particles_above_S", num(fa.value)},
               {"fraction_particles_above_S_ci", ci(fa)},
+              {"daughters_scope", x.daughters_scope},
               {"theta_by_size_m2_s2", th},
               {"number_density_m3", nn},
               {"sizes", x.sizes},

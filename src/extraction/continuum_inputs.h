@@ -117,6 +117,9 @@ struct ContinuumInputs {
   double daughter_breakages = 0;
   Estimate singlet_only_breakage_fraction;  ///< exact binomial (Clopper–Pearson) interval
   Estimate fraction_particles_above_S;      ///< replicate mean, bootstrap interval
+  /// What the two figures above cover: "all intervals" / "kept intervals" (per-interval figures,
+  /// discard_intervals applied) or "whole run" (runs without per-interval figures).
+  std::string daughters_scope;
   std::vector<std::string> sources;
   std::vector<std::string> notes;
 };

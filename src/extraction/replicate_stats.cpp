@@ -63,6 +63,20 @@ std::vector<double> size_array(const Json& obj, const char* key, int sizes, bool
   return out;
 }
 
+DaughterCounts daughter_counts(const Json& d, const std::string& origin, const std::string& where) {
+  DaughterCounts c;
+  c.breakages = count(d, "breakages", origin, where);
+  c.singlet_only = count(d, "singlet_only", origin, where);
+  if (c.singlet_only > c.breakages) fail(origin, where + "singlet_only", "must not exceed " + where + "breakages");
+  return c;
+}
+
+double fraction(const Json& j, const char* key, const std::string& origin, const std::string& where) {
+  const double f = non_negative(j, key, origin, where);
+  if (f > 1) fail(origin, where + key, "= " + format_number(f) + ": must be in [0, 1]");
+  return f;
+}
+
 }  // namespace
 
 ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin) {
@@ -131,18 +145,17 @@ ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin)
                                             format_number(c.agglomerations + c.breakages + c.rebounds));
       s.pairs[static_cast<std::size_t>(idx)] = c;
     }
+    if (iv.contains("daughters") && iv["daughters"].is_object()) {
+      s.has_daughters = true;
+      s.daughters = daughter_counts(iv["daughters"], origin, where + "daughters.");
+      s.fraction_particles_above_S = fraction(iv, "fraction_particles_above_S", origin, where);
+    }
     r.intervals.push_back(std::move(s));
   }
-  if (doc.contains("daughters") && doc["daughters"].is_object()) {
-    r.daughters.breakages = count(doc["daughters"], "breakages", origin, "daughters.");
-    r.daughters.singlet_only = count(doc["daughters"], "singlet_only", origin, "daughters.");
-    if (r.daughters.singlet_only > r.daughters.breakages)
-      fail(origin, "daughters.singlet_only", "must not exceed daughters.breakages");
-  }
-  if (doc.contains("fraction_particles_above_S")) {
-    r.fraction_particles_above_S = non_negative(doc, "fraction_particles_above_S", origin, "");
-    if (r.fraction_particles_above_S > 1) fail(origin, "fraction_particles_above_S", "must be in [0, 1]");
-  }
+  if (doc.contains("daughters") && doc["daughters"].is_object())
+    r.daughters = daughter_counts(doc["daughters"], origin, "daughters.");
+  if (doc.contains("fraction_particles_above_S"))
+    r.fraction_particles_above_S = fraction(doc, "fraction_particles_above_S", origin, "");
   return r;
 }
 

@@ -37,6 +37,12 @@ struct PairCounts {
   double interrupted = 0;     ///< episodes cut by the interval end (excluded from collisions) [-]
 };
 
+/// Daughter distribution counts (of one replicate, or of one of its intervals).
+struct DaughterCounts {
+  double breakages = 0;     ///< breakage events counted for the daughter distribution [-]
+  double singlet_only = 0;  ///< of these, the ones whose fragments were all singlets [-]
+};
+
 /// One shear interval of one replicate (a constant shear rate).
 struct IntervalStats {
   int index = 0;
@@ -48,13 +54,13 @@ struct IntervalStats {
   std::vector<double> theta_by_size_m2_s2;     ///< θ_i of agglomerate centres of mass; NaN if absent
   std::vector<double> number_density_m3;       ///< time-averaged n_i [1/m^3]
   std::vector<PairCounts> pairs;               ///< dense, pair_index(i, j, S)
+  /// Per-interval daughters (breakages that started in the interval) and time-averaged fraction
+  /// of particles in bodies > S [-]; absent in runs made before they were recorded.
+  bool has_daughters = false;
+  DaughterCounts daughters;
+  double fraction_particles_above_S = 0;
 };
 
-/// Daughter distribution counts of one replicate.
-struct DaughterCounts {
-  double breakages = 0;     ///< breakage events counted for the daughter distribution [-]
-  double singlet_only = 0;  ///< of these, the ones whose fragments were all singlets [-]
-};
 
 /// One replicate (one `cohbench shear` run).
 struct ReplicateStats {

@@ -29,6 +29,18 @@ expect_json_keys "$TMP/a/stats.json" format commit date seed replicate scene par
   particle_mass_kg particle_diameter_m sizes dt_s steps sample_interval_s intervals daughters \
   restructuring_breakages fraction_particles_above_S
 expect_grep "$TMP/a/stats.json" '"format": "cohbench-shear-stats/1"' "stats format tag"
+# Per-interval daughters and fraction above S: they add up to the whole-run figures.
+checks=$((checks + 1))
+if ! python3 - "$TMP/a/stats.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+ivs = s["intervals"]
+for k in ["breakages", "singlet_only", "fragments_above_S"]:
+    assert sum(iv["daughters"][k] for iv in ivs) == s["daughters"][k], k
+f = sum(iv["fraction_particles_above_S"] * iv["samples"] for iv in ivs) / sum(iv["samples"] for iv in ivs)
+assert abs(f - s["fraction_particles_above_S"]) <= 1e-12 * max(1.0, f), (f, s["fraction_particles_above_S"])
+PY
+then echo "FAIL: per-interval daughters / fraction above S"; fails=$((fails + 1)); fi
 expect_grep "$TMP/a/timeseries.csv" "t_s,shear_rate_1_s,theta_m2_s2,T_J" "time-series header"
 # Stopped after the first checkpoint past 3000 steps, then resumed: identical to the uninterrupted run.
 expect_rc 0 "stopped run" -- "$CLI" shear --quick --out "$TMP/b" --seed 7 --json --stop-after-steps 3000
