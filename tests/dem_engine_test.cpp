@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
+#include "cohesion/capillary_surrogates.h"
 #include "core/error.h"
 #include "dem/system.h"
 #include "scene/scene.h"
@@ -281,4 +283,55 @@ TEST(DemEngineScene, PaperSceneBuilds) {
   EXPECT_TRUE(sys.contact_pairs().empty());  // non-overlapping placement
   sys.run(50);
   EXPECT_TRUE(std::isfinite(sys.kinetic_energy()));
+}
+
+// The pair loop's table of F_coh (uniform in s = sqrt(D_r - D)) against the surrogate it
+// tabulates: exact at the nodes, within the linear-interpolation bound h^2/8 max|g''| everywhere
+// (g(s) = F(D_r - s^2), g'' by central differences of the surrogate), second order in h, and the
+// cohesive energy (Eq. 2 integrated from D_min to D_r) kept. A table uniform in D gave 1.9 %
+// near rupture at the default 4097 points (benchmarks/results/particle_capillary_surrogates.md).
+TEST(DemEngineCohesionTable, TableMatchesTheSurrogateToSecondOrder) {
+  auto s = scene::Scene::embedded(scene::kShearScene);
+  const auto surrogate = cohesion::CapillaryForceTable::from_scene(s);
+  const double w_exact = surrogate.cohesive_energy();
+  double prev_err = 0;
+  for (int np : {1025, 4097}) {
+    DemConfig c = dem_config(s);
+    c.cohesion_table_points = np;
+    const double l = c.box_length_m;
+    std::vector<Particle> two = {{0, 32e-6, 3.4e-10, {0.25 * l, 0.5 * l, 0.5 * l}, {}},
+                                 {1, 32e-6, 3.4e-10, {0.75 * l, 0.5 * l, 0.5 * l}, {}}};
+    const DemSystem sys(c, two);
+    const double d0 = c.min_separation_m, dr = c.rupture_distance_m, smax = std::sqrt(dr - d0);
+    const double h = smax / (np - 1);
+    auto g = [&](double x) { return surrogate.force(dr - x * x); };
+    // Nodes: exact. Plateau and rupture: Eq. (3) below D_min, nothing at or beyond D_r.
+    // (up to the rounding of s = sqrt(D_r - D) at the node: u = k + O(eps D_r / s^2))
+    for (int k = 1; k < np - 1; k += 97)
+      EXPECT_NEAR(sys.tabulated_cohesion_force(dr - (k * h) * (k * h)), g(k * h), 1e-12 * g(k * h)) << k;
+    EXPECT_EQ(sys.tabulated_cohesion_force(0.5 * d0), surrogate.force(d0));
+    EXPECT_EQ(sys.tabulated_cohesion_force(-1e-9), surrogate.force(d0));
+    EXPECT_EQ(sys.tabulated_cohesion_force(dr), 0.0);
+    EXPECT_GT(sys.tabulated_cohesion_force(dr * (1 - 1e-9)), 0.0);
+    // max |g''| on [0, smax] by central differences at step smax/4000.
+    const double ds = smax / 4000;
+    double g2 = 0;
+    for (int k = 1; k < 4000; ++k) g2 = std::max(g2, std::abs(g((k + 1) * ds) - 2 * g(k * ds) + g((k - 1) * ds)) / (ds * ds));
+    const double bound = h * h / 8 * g2;
+    double err = 0, w = 0;
+    const int M = 100000;
+    for (int k = 0; k < M; ++k) {  // midpoints in s: the worst case of linear interpolation
+      const double x = (k + 0.5) * smax / M;
+      err = std::max(err, std::abs(sys.tabulated_cohesion_force(dr - x * x) - g(x)));
+      w += sys.tabulated_cohesion_force(dr - x * x) * 2 * x * smax / M;  // dD = 2 s ds
+    }
+    EXPECT_LE(err, bound) << np;
+    EXPECT_LE(err / surrogate.force(dr * (1 - 1e-12)), 1e-5) << "relative to the smallest force, np = " << np;
+    EXPECT_NEAR(w / w_exact, 1.0, 1e-6) << np;
+    if (prev_err > 0) {
+      EXPECT_GT(prev_err / err, 12.0);  // 4x the points: 16x smaller for a second-order table
+      EXPECT_LT(prev_err / err, 20.0);
+    }
+    prev_err = err;
+  }
 }

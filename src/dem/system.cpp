@@ -198,20 +198,25 @@ void DemSystem::init_derived() {
   bond_distance_ = coh_range_;
   coh_table_.clear();
   if (cfg_.cohesion) {
+    // F_coh tabulated uniformly in s = sqrt(D_r - D), s in [0, sqrt(D_r - D_min)]: near rupture
+    // F ~ F(D_r) + b sqrt(D_r - D) (the fold of Eqs. 6-7), which a table uniform in D resolves to
+    // only O(sqrt h) (1.9 % at 4097 points); in s it is smooth and the interpolation error is
+    // O(h^2) everywhere (benchmarks/results/particle_capillary_surrogates.md).
     const int np = cfg_.cohesion_table_points;
     coh_d0_ = cfg_.min_separation_m;
-    const double h = (cfg_.rupture_distance_m - coh_d0_) / (np - 1);
+    coh_dr_ = cfg_.rupture_distance_m;
+    const double smax = std::sqrt(coh_dr_ - coh_d0_);
+    const double h = smax / (np - 1);
     coh_inv_h_ = 1.0 / h;
-    coh_table_.resize(static_cast<std::size_t>(np) + 1);
+    coh_table_.resize(static_cast<std::size_t>(np));
     for (int k = 0; k < np; ++k) {
-      const double d = (k == np - 1) ? cfg_.rupture_distance_m : coh_d0_ + k * h;
+      const double d = (k == 0) ? coh_dr_ : (k == np - 1 ? coh_d0_ : coh_dr_ - (k * h) * (k * h));
       const double f = cfg_.cohesion_force_n(d);
       if (!std::isfinite(f) || f < 0.0)
         throw InvalidParameter("DemConfig.cohesion_force_n(" + format_number(d) + " m) = " + format_number(f) +
                                ": must be finite and >= 0 (attractive magnitude)");
-      coh_table_[k] = f;
+      coh_table_[static_cast<std::size_t>(k)] = f;
     }
-    coh_table_[np] = 0.0;  // guard cell for interpolation at D_rupture
   }
   skin_ = cfg_.skin_m > 0.0 ? cfg_.skin_m : 0.2 * 2.0 * max_radius_;
   list_cutoff_ = 2.0 * max_radius_ + coh_range_ + skin_;

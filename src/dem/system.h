@@ -28,6 +28,7 @@
 //     of OpenMP threads (tested in tests/dem_engine_test.cpp).
 #pragma once
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -80,7 +81,7 @@ struct DemConfig {
   /// Magnitude of the attractive capillary force F_coh(D) [N] at surface gap D [m] (Eqs. 2-7,
   /// the surrogate of src/cohesion the scene selects; Eq. 3: constant for D <= D_min). The
   /// engine tabulates it once at construction on [D_min, D_rupture] (cohesion_table_points,
-  /// linear interpolation), so the hot loop makes no indirect call.
+  /// linear interpolation in s = sqrt(D_rupture - D)), so the hot loop makes no indirect call.
   std::function<double(double)> cohesion_force_n;
   int cohesion_table_points = 4097;        ///< table size, >= 2
   double rupture_distance_m = 0.0;         ///< D_rupture [m]: F_coh = 0 for D >= this
@@ -272,6 +273,12 @@ class DemSystem {
   /// (reference for the LE test; does not change the state).
   void brute_force_forces(std::vector<double>& fx, std::vector<double>& fy, std::vector<double>& fz) const;
 
+  /// The pair loop's F_coh(D) [N] at surface gap D [m] (the table of DemConfig::cohesion_force_n;
+  /// 0 at and beyond D_rupture as in the pair loop; for tests and the table-error report).
+  double tabulated_cohesion_force(double gap_m) const {
+    return cfg_.cohesion && gap_m < coh_range_ ? cohesion_force(gap_m) : 0.0;
+  }
+
  private:
   void init_derived();
   void build_neighbours();
@@ -281,13 +288,15 @@ class DemSystem {
   void kick_drift_wrap(double kick_dt, double drift_dt);
   void kick(double dt);
   int threads() const;
-  /// Tabulated F_coh(D) [N] (attractive magnitude) at surface gap D [m]; Eq. (3) below D_min.
+  /// Tabulated F_coh(D) [N] (attractive magnitude) at surface gap D < D_r [m]; Eq. (3) below
+  /// D_min. The table is uniform in s = sqrt(D_r - D) (init_derived): one sqrt in the bridge
+  /// zone D_min < D < D_r only; the plateau (every contact and bonded pair) is a compare.
   double cohesion_force(double gap) const {
-    if (gap <= coh_d0_) return coh_table_[0];
-    const double u = (gap - coh_d0_) * coh_inv_h_;
-    const int last = static_cast<int>(coh_table_.size()) - 2;
+    const int last = static_cast<int>(coh_table_.size()) - 1;
+    if (gap <= coh_d0_) return coh_table_[static_cast<std::size_t>(last)];
+    const double u = std::sqrt(std::max(0.0, coh_dr_ - gap)) * coh_inv_h_;
     int k = static_cast<int>(u);
-    if (k > last) k = last;
+    if (k > last - 1) k = last - 1;
     const double w = u - k;
     return coh_table_[k] + w * (coh_table_[k + 1] - coh_table_[k]);
   }
@@ -321,8 +330,8 @@ class DemSystem {
   contact::HertzPair pair_;     // the primary-primary pair when uniform_
   double bond_distance_ = 0.0;  // [m]
   double coh_range_ = 0.0;      // [m] cohesion range (rupture distance, 0 when off)
-  std::vector<double> coh_table_;  // F_coh tabulated on [D_min, D_rupture], uniform in D
-  double coh_d0_ = 0.0, coh_inv_h_ = 0.0;
+  std::vector<double> coh_table_;  // F_coh at s_k = k h, s = sqrt(D_rupture - D), k = 0..np-1
+  double coh_d0_ = 0.0, coh_dr_ = 0.0, coh_inv_h_ = 0.0;
   double list_cutoff_ = 0.0, skin_ = 0.0, max_radius_ = 0.0;
 
   // neighbour list (CSR): nbr_j_[nbr_start_[i] .. nbr_start_[i+1]) sorted by j; half (j > i only)
