@@ -1,6 +1,7 @@
 // `cohbench riser-continuum --inputs TABLE (--eps-s X | --sweep) [--json] [--out DIR]` — the
 // homogeneous continuum riser (Eqs. 8-28) integrated to a steady state, frame-shifted to the
 // mean gas velocity of Table 3; the continuum side of Figure 4 (phi_i and J vs eps_s).
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -66,7 +67,9 @@ Table sweep_table(const std::vector<continuum::RiserResult>& rs, int S) {
 }
 
 /// gnuplot script for Figure 4 (continuum curves): (a) phi_i vs eps_s, (b) J_i and J vs eps_s.
-std::string figure4_script(int S) {
+/// eps_lo, eps_hi: the range of the sweep; a single point gets a +-10 % x range of its own (gnuplot
+/// would warn of an empty range).
+std::string figure4_script(int S, double eps_lo, double eps_hi) {
   std::ostringstream g;
   g << "# Figure 4 (continuum curves), written by cohbench riser-continuum --sweep --out DIR\n"
        "set terminal pngcairo size 1200,480 enhanced font 'Sans,10'\n"
@@ -74,7 +77,9 @@ std::string figure4_script(int S) {
        "set datafile separator ','\n"
        "set datafile commentschars '#'\n"
        "set key autotitle columnhead noenhanced outside right\n"
-       "set multiplot layout 1,2\n"
+       "set multiplot layout 1,2\n";
+  if (!(eps_hi > eps_lo)) g << "set xrange [" << format_number(0.9 * eps_lo) << ":" << format_number(1.1 * eps_hi) << "]\n";
+  g << 
        "set title '(a) fraction of particles in each size'\n"
        "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel '{/Symbol f}_i'\nset logscale y\n";
   g << "plot for [k=2:" << S + 1 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
@@ -130,7 +135,8 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
     t.set_meta("stepper", continuum::to_string(params.stepper));
     t.stamp_provenance("cohbench riser-continuum --inputs " + inputs + (sweep ? " --sweep" : " --eps-s " + format_number(eps)));
     t.write(dir / "riser_continuum_sweep.csv");
-    write_file_atomic(dir / "figure4_continuum.gp", figure4_script(params.sizes));
+    const auto [lo, hi] = std::minmax_element(eps_values.begin(), eps_values.end());
+    write_file_atomic(dir / "figure4_continuum.gp", figure4_script(params.sizes, *lo, *hi));
     if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
       const std::string cmd = "cd '" + dir.string() + "' && gnuplot figure4_continuum.gp";
       if (std::system(cmd.c_str()) != 0) std::cerr << "warning: gnuplot failed on " << (dir / "figure4_continuum.gp") << "\n";

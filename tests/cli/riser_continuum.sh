@@ -29,4 +29,9 @@ import json,sys; d=json.load(sys.stdin)
 assert len(d['phi']) == 5 and abs(sum(d['phi']) - 1) < 1e-12, d['phi']
 assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
 " || { echo "full-ensemble riser values wrong"; fail=1; }
+# --out with one point writes the figure without gnuplot warnings (an x range of its own).
+od=$(mktemp -d); trap 'rm -rf "$od"' EXIT
+"$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --out "$od" >/dev/null 2>"$od/err" || { echo "--out run failed"; fail=1; }
+[ -s "$od/riser_continuum_sweep.csv" ] || { echo "--out wrote no sweep table"; fail=1; }
+if grep -qi "warning" "$od/err"; then echo "--out printed warnings:"; cat "$od/err"; fail=1; fi
 exit $fail
