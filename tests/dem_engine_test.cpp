@@ -98,13 +98,24 @@ TEST(DemEngineGeometry, MinimumImageWithOffset) {
 TEST(DemEngineGeometry, ListForcesEqualBruteForceAtRandomOffsets) {
   for (bool poly : {false, true}) {
     const double l = 6.0 * kD;  // small box: cells fewer than 5 per side, images close by
-    for (double l_mult : {1.0, 2.3}) {
+    // 54 and 657 particles: the serial half list (Newton's third law); 1063: the full list that
+    // the threaded engine uses from kParallelMinParticles on (here on 2 threads where OpenMP is;
+    // monodisperse and three offsets only: the O(N^2) reference dominates the test's cost).
+    for (double l_mult : {1.0, 2.3, 2.7}) {
+      const bool full = l_mult > 2.5;
+      if (full && poly) continue;
       const double box = l * l_mult;
       const int n = static_cast<int>(0.25 * box * box * box / (kD * kD * kD));
-      DemSystem sys(with_cohesion(base_config(box, 150.0)), random_overlapping(n, box, 7 + n, 150.0, poly));
+      DemConfig cfg = with_cohesion(base_config(box, 150.0));
+      cfg.threads = 2;
+      DemSystem sys(cfg, random_overlapping(n, box, 7 + n, 150.0, poly));
+      EXPECT_EQ(sys.half_list(), n < 1024) << n;
       std::mt19937_64 g(42);
       std::uniform_real_distribution<double> u(0.0, 1.0);
-      for (double off : {0.0, 0.25 * box, 0.5 * box, u(g) * box, u(g) * box, box * (1 - 1e-12), box - 0.3 * kD}) {
+      const std::vector<double> offs = full ? std::vector<double>{0.5 * box, u(g) * box, box - 0.3 * kD}
+                                            : std::vector<double>{0.0, 0.25 * box, 0.5 * box, u(g) * box, u(g) * box,
+                                                                  box * (1 - 1e-12), box - 0.3 * kD};
+      for (double off : offs) {
         DemState st = sys.state();
         st.offset_m = off;
         st.fx.clear(), st.fy.clear(), st.fz.clear();  // recompute forces at the new offset
