@@ -137,6 +137,7 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   const Json d = st.daughters_json();
   EXPECT_EQ(d["breakages"].get<int>(), 2);
   EXPECT_EQ(d["singlet_only"].get<int>(), 1);
+  EXPECT_EQ(d["exchanges"].get<int>(), 1);  // {2, 1} from a (1, 2) collision: members swapped
   EXPECT_EQ(d["fragment_size_counts"][0].get<int>(), 4);
   EXPECT_EQ(d["fragment_size_counts"][1].get<int>(), 1);
   // Per interval: the daughters of the breakages that started there, the fraction above S of its
@@ -160,13 +161,16 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   // ones omitted (they would miss the run's first part).
   Json old_state = Json::parse(st.state().dump());
   old_state.erase("per_interval_daughters");
+  old_state.erase("exchanges");
   for (auto& s : old_state["intervals"]) {
     s.erase("daughters");
     s.erase("sum_fraction_above");
   }
   ShearStatistics old(2, 4, 2.0, 0.5, iv, 1.0, 2.0, 2);
   old.restore(old_state);
-  EXPECT_EQ(old.daughters_json().dump(), d.dump());
+  Json d_old = d;
+  d_old.erase("exchanges");  // not counted before: omitted, never a silent 0
+  EXPECT_EQ(old.daughters_json().dump(), d_old.dump());
   EXPECT_DOUBLE_EQ(old.fraction_particles_above_S(), 0.375);
   for (const auto& x : old.intervals_json()) {
     EXPECT_FALSE(x.contains("daughters"));

@@ -308,9 +308,9 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   for (auto& r : reps) {
     ASSERT_EQ(r.intervals.size(), 2u);
     r.intervals[0].has_daughters = r.intervals[1].has_daughters = true;
-    r.intervals[0].daughters = {10, 2};
+    r.intervals[0].daughters = {10, 2, true, 6};
     r.intervals[0].fraction_particles_above_S = 0.5;
-    r.intervals[1].daughters = {30, 30};
+    r.intervals[1].daughters = {30, 30, true, 0};
     r.intervals[1].fraction_particles_above_S = 0.0;
     r.daughters = {40, 32};  // the whole-run figures the per-interval ones sum to
     r.fraction_particles_above_S = 0.25;  // equal sampled times
@@ -321,6 +321,11 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   EXPECT_EQ(all.daughter_breakages, 120);
   EXPECT_DOUBLE_EQ(all.singlet_only_breakage_fraction.value, 96.0 / 120.0);
   EXPECT_DOUBLE_EQ(all.fraction_particles_above_S.value, 0.25);
+  EXPECT_EQ(all.exchange_breakages, 18);
+  EXPECT_DOUBLE_EQ(all.exchange_breakage_fraction.value, 18.0 / 120.0);
+  EXPECT_DOUBLE_EQ(all.singlet_only_fraction_without_exchanges.value, 96.0 / 102.0);
+  EXPECT_LT(all.exchange_breakage_fraction.lo, all.exchange_breakage_fraction.value);
+  EXPECT_GT(all.exchange_breakage_fraction.hi, all.exchange_breakage_fraction.value);
   p.discard_intervals = 1;
   const auto kept = extract_continuum_inputs(reps, p);
   EXPECT_EQ(kept.daughters_scope, "kept intervals");
@@ -328,6 +333,8 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   EXPECT_EQ(kept.singlet_only_breakage_fraction.value, 1.0);
   EXPECT_EQ(kept.singlet_only_breakage_fraction.censor, Censor::LowerBound);
   EXPECT_EQ(kept.fraction_particles_above_S.value, 0.0);
+  EXPECT_EQ(kept.exchange_breakages, 0);
+  EXPECT_EQ(kept.exchange_breakage_fraction.censor, Censor::UpperBound);
   // One run without per-interval figures: the whole-run ones for all, and a note says so.
   reps[1].intervals[0].has_daughters = false;
   const auto whole = extract_continuum_inputs(reps, p);
@@ -337,6 +344,8 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   bool noted = false;
   for (const auto& n : whole.notes) noted = noted || n.find("whole-run") != std::string::npos;
   EXPECT_TRUE(noted);
+  EXPECT_TRUE(std::isnan(whole.exchange_breakages));  // the whole-run counts carry no exchanges here
+  EXPECT_EQ(whole.exchange_breakage_fraction.censor, Censor::Undetermined);
   // The reader takes the per-interval keys of stats.json and checks them.
   Json doc = to_stats_json(reps[0]);
   doc["intervals"][1]["daughters"] = Json{{"breakages", 3}, {"singlet_only", 2}};
@@ -349,6 +358,11 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   doc["intervals"][1]["daughters"]["singlet_only"] = 4;
   EXPECT_THROW(parse_replicate_stats(doc, "mem"), InvalidParameter);
   doc["intervals"][1]["daughters"]["singlet_only"] = 2;
+  doc["intervals"][1]["daughters"]["exchanges"] = 1;
+  EXPECT_EQ(parse_replicate_stats(doc, "mem").intervals[1].daughters.exchanges, 1);
+  doc["intervals"][1]["daughters"]["exchanges"] = 2;  // 2 + 2 singlet-only > 3 breakages
+  EXPECT_THROW(parse_replicate_stats(doc, "mem"), InvalidParameter);
+  doc["intervals"][1]["daughters"]["exchanges"] = 1;
   doc["intervals"][1]["fraction_particles_above_S"] = 1.5;
   EXPECT_THROW(parse_replicate_stats(doc, "mem"), InvalidParameter);
 }

@@ -37,8 +37,10 @@ ShearStatistics::ShearStatistics(int max_size, std::size_t particles, double box
   daughters_.fragment_counts.assign(S_, 0);
 }
 
-void Daughters::add(const std::vector<int>& fragments, int max_size) {
+void Daughters::add(const EpisodeRecord& e, int max_size) {
   ++breakages;
+  const auto& fragments = e.fragments;  // descending
+  if (fragments.size() == 2 && fragments[0] == e.size_j && fragments[1] == e.size_i) ++exchanges;
   bool singlets = true;
   for (int f : fragments) {
     singlets = singlets && f == 1;
@@ -51,13 +53,17 @@ void Daughters::add(const std::vector<int>& fragments, int max_size) {
 }
 
 Json Daughters::json() const {
-  return Json{{"breakages", breakages}, {"singlet_only", singlet_only},
-              {"fragment_size_counts", fragment_counts}, {"fragments_above_S", fragments_above_S}};
+  Json j{{"breakages", breakages}, {"singlet_only", singlet_only}, {"fragment_size_counts", fragment_counts},
+         {"fragments_above_S", fragments_above_S}};
+  if (has_exchanges) j["exchanges"] = exchanges;
+  return j;
 }
 
 Json Daughters::state() const {
-  return Json{{"breakages", breakages}, {"singlet_only", singlet_only}, {"fragments_above_S", fragments_above_S},
-              {"fragment_counts", fragment_counts}};
+  Json j{{"breakages", breakages}, {"singlet_only", singlet_only}, {"fragments_above_S", fragments_above_S},
+         {"fragment_counts", fragment_counts}};
+  if (has_exchanges) j["exchanges"] = exchanges;
+  return j;
 }
 
 void Daughters::restore(const Json& j) {
@@ -65,6 +71,8 @@ void Daughters::restore(const Json& j) {
   singlet_only = j.at("singlet_only").get<std::uint64_t>();
   fragments_above_S = j.at("fragments_above_S").get<std::uint64_t>();
   fragment_counts = j.at("fragment_counts").get<std::vector<std::uint64_t>>();
+  has_exchanges = j.contains("exchanges");  // (checkpoints from before the count: unknown)
+  exchanges = has_exchanges ? j.at("exchanges").get<std::uint64_t>() : 0;
 }
 
 int ShearStatistics::interval_of(double t) const {
@@ -113,8 +121,8 @@ void ShearStatistics::add_episode(const EpisodeRecord& e) {
     }
   }
   if (e.outcome == Outcome::Breakage) {  // daughter distribution of collision breakages (all sizes)
-    daughters_.add(e.fragments, S_);
-    iv.daughters.add(e.fragments, S_);
+    daughters_.add(e, S_);
+    iv.daughters.add(e, S_);
   }
 }
 
@@ -243,6 +251,7 @@ Json ShearStatistics::state() const {
   j["singlet_only"] = daughters_.singlet_only;
   j["fragments_above_S"] = daughters_.fragments_above_S;
   j["fragment_counts"] = daughters_.fragment_counts;
+  if (daughters_.has_exchanges) j["exchanges"] = daughters_.exchanges;
   j["sum_fraction_above"] = sum_fraction_above_;
   j["samples_total"] = samples_total_;
   return j;

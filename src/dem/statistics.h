@@ -51,8 +51,13 @@ struct WindowMean {
 /// Daughter distribution counts of collision breakages (docs/shear-statistics.md `daughters`).
 struct Daughters {
   std::uint64_t breakages = 0, singlet_only = 0, fragments_above_S = 0;
+  /// Breakages whose fragments have exactly the two incoming sizes {size_i, size_j} (the bodies
+  /// swapped members, e.g. a singlet knocks one primary out of a doublet and stays bonded to the
+  /// other): counted as breakage by the event definition (docs/theory-events.md), reported apart.
+  std::uint64_t exchanges = 0;
+  bool has_exchanges = true;  ///< false after restoring a checkpoint from before the count (omitted)
   std::vector<std::uint64_t> fragment_counts;  ///< fragments of size 1..S
-  void add(const std::vector<int>& fragments, int max_size);
+  void add(const EpisodeRecord& e, int max_size);
   Json json() const;
   Json state() const;
   void restore(const Json& j);

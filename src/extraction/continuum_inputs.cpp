@@ -472,11 +472,14 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
       continue;
     }
     DaughterCounts d;
+    d.has_exchanges = true;  // unless an interval lacks the count
     double ft = 0, t = 0;
     for (std::size_t k = static_cast<std::size_t>(p.discard_intervals); k < r.intervals.size(); ++k) {
       const auto& iv = r.intervals[k];
       d.breakages += iv.daughters.breakages;
       d.singlet_only += iv.daughters.singlet_only;
+      d.exchanges += iv.daughters.exchanges;
+      d.has_exchanges = d.has_exchanges && iv.daughters.has_exchanges;
       ft += iv.fraction_particles_above_S * iv.sampled_time_s;
       t += iv.sampled_time_s;
     }
@@ -623,11 +626,30 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
     }
 
   // 5. Daughter distribution and the fraction of particles above S.
-  double db = 0, ds = 0, fsum = 0;
+  double db = 0, ds = 0, dx = 0, fsum = 0;
+  bool exchanges = true;
   for (std::size_t u = 0; u < reps.size(); ++u) {
     db += rep_daughters[u].breakages;
     ds += rep_daughters[u].singlet_only;
+    dx += rep_daughters[u].exchanges;
+    exchanges = exchanges && rep_daughters[u].has_exchanges;
     fsum += rep_fraction[u];
+  }
+  // Exchanges (fragments = the two incoming sizes) and the singlet-only fraction of the other
+  // breakages: only when every run counted them (else NaN, undetermined).
+  x.exchange_breakages = exchanges ? dx : kNaN;
+  if (exchanges && db > 0) {
+    const auto [lo, hi] = clopper_pearson(dx, db, p.confidence_level);
+    x.exchange_breakage_fraction = {dx / db, lo, hi, dx == db ? Censor::LowerBound : (dx == 0 ? Censor::UpperBound : Censor::None)};
+  } else {
+    x.exchange_breakage_fraction = {kNaN, kNaN, kNaN, Censor::Undetermined};
+  }
+  if (exchanges && db - dx > 0) {
+    const auto [lo, hi] = clopper_pearson(ds, db - dx, p.confidence_level);
+    x.singlet_only_fraction_without_exchanges = {ds / (db - dx), lo, hi,
+                                                 ds == db - dx ? Censor::LowerBound : (ds == 0 ? Censor::UpperBound : Censor::None)};
+  } else {
+    x.singlet_only_fraction_without_exchanges = {kNaN, kNaN, kNaN, Censor::Undetermined};
   }
   x.daughter_breakages = db;
   if (db > 0) {
@@ -692,6 +714,13 @@ Table to_table(const ContinuumInputs& x, const std::string& generator) {
   t.set_meta("fraction_particles_above_S", format_number(fa.value) + " [" + format_number(fa.lo) + ", " +
                                                format_number(fa.hi) + "]");
   t.set_meta("daughters_scope", x.daughters_scope);
+  const auto& xf = x.exchange_breakage_fraction;
+  t.set_meta("exchange_breakage_fraction", format_number(xf.value) + " [" + format_number(xf.lo) + ", " +
+                                               format_number(xf.hi) + "] of " + format_number(x.daughter_breakages) +
+                                               " breakages (fragments = the two incoming sizes; nan: not counted by these runs)");
+  const auto& sx = x.singlet_only_fraction_without_exchanges;
+  t.set_meta("singlet_only_fraction_without_exchanges",
+             format_number(sx.value) + " [" + format_number(sx.lo) + ", " + format_number(sx.hi) + "]");
   for (const auto& n : x.notes) t.meta.emplace_back("note", n);
   constexpr double kRel = 1e-9;  // regenerated from the same stats.json and seed: deterministic
   t.add_column("i", "-");
@@ -767,6 +796,11 @@ Json to_json(const ContinuumInputs& x) {
               {"fraction_particles_above_S", num(fa.value)},
               {"fraction_particles_above_S_ci", ci(fa)},
               {"daughters_scope", x.daughters_scope},
+              {"exchange_breakages", num(x.exchange_breakages)},
+              {"exchange_breakage_fraction", num(x.exchange_breakage_fraction.value)},
+              {"exchange_breakage_fraction_ci", ci(x.exchange_breakage_fraction)},
+              {"singlet_only_fraction_without_exchanges", num(x.singlet_only_fraction_without_exchanges.value)},
+              {"singlet_only_fraction_without_exchanges_ci", ci(x.singlet_only_fraction_without_exchanges)},
               {"theta_by_size_m2_s2", th},
               {"number_density_m3", nn},
               {"sizes", x.sizes},

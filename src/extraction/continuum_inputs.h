@@ -120,6 +120,11 @@ struct ContinuumInputs {
   /// What the two figures above cover: "all intervals" / "kept intervals" (per-interval figures,
   /// discard_intervals applied) or "whole run" (runs without per-interval figures).
   std::string daughters_scope;
+  /// Breakages that ended in the two incoming sizes (member swaps; NaN when a run did not count
+  /// them), their fraction, and the singlet-only fraction of the other breakages (Clopper–Pearson).
+  double exchange_breakages = 0;
+  Estimate exchange_breakage_fraction;
+  Estimate singlet_only_fraction_without_exchanges;
   std::vector<std::string> sources;
   std::vector<std::string> notes;
 };

@@ -68,6 +68,13 @@ DaughterCounts daughter_counts(const Json& d, const std::string& origin, const s
   c.breakages = count(d, "breakages", origin, where);
   c.singlet_only = count(d, "singlet_only", origin, where);
   if (c.singlet_only > c.breakages) fail(origin, where + "singlet_only", "must not exceed " + where + "breakages");
+  if (d.contains("exchanges")) {
+    c.has_exchanges = true;
+    c.exchanges = count(d, "exchanges", origin, where);
+    if (c.exchanges + c.singlet_only > c.breakages)
+      fail(origin, where + "exchanges", "= " + format_number(c.exchanges) + ": exchanges + singlet_only must not exceed " +
+                                            where + "breakages");
+  }
   return c;
 }
 

@@ -14,6 +14,10 @@ j = json.load(open(sys.argv[1]))
 for k in ["pairs", "granular_temperature_m2_s2", "singlet_only_breakage_fraction"]:
     assert k in j, k
 assert len(j["pairs"]) == 15, len(j["pairs"])
+# runs of this build record per-interval daughters and exchanges
+assert j["daughters_scope"] == "all intervals", j["daughters_scope"]
+for k in ["exchange_breakage_fraction", "singlet_only_fraction_without_exchanges"]:
+    assert k in j and k + "_ci" in j, k
 for p in j["pairs"]:
     for k in ["i", "j", "v_a_crit_m_s", "v_a_ci", "v_b_crit_m_s", "v_b_ci", "d_coll_m", "d_ci",
               "collisions", "agglomerations", "breakages", "censored"]:

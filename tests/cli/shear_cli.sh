@@ -35,7 +35,7 @@ if ! python3 - "$TMP/a/stats.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 ivs = s["intervals"]
-for k in ["breakages", "singlet_only", "fragments_above_S"]:
+for k in ["breakages", "singlet_only", "fragments_above_S", "exchanges"]:
     assert sum(iv["daughters"][k] for iv in ivs) == s["daughters"][k], k
 f = sum(iv["fraction_particles_above_S"] * iv["samples"] for iv in ivs) / sum(iv["samples"] for iv in ivs)
 assert abs(f - s["fraction_particles_above_S"]) <= 1e-12 * max(1.0, f), (f, s["fraction_particles_above_S"])
