@@ -41,7 +41,7 @@ struct PairCounts {
 struct DaughterCounts {
   double breakages = 0;     ///< breakage events counted for the daughter distribution [-]
   double singlet_only = 0;  ///< of these, the ones whose fragments were all singlets [-]
-  bool has_exchanges = false;  ///< `exchanges` recorded (runs from 3941fae+ on)
+  bool has_exchanges = false;  ///< `exchanges` recorded (runs from ff09e49 on)
   double exchanges = 0;     ///< of these, the ones that ended in the two incoming sizes (member swap) [-]
 };
 
