@@ -42,6 +42,7 @@ struct Plan {
   std::int64_t output_every = 1;   // samples per time-series row
   std::int64_t checkpoint_every = 1;  // samples per checkpoint
   std::int64_t snapshot_every = 0;    // samples per snapshot (0 = off)
+  bool snapshot_xyz = true, snapshot_vtp = false;  // shear.snapshot_format
   double settle_time_s = 0;
   int max_size = 5;
   int blocks = 20;
@@ -76,6 +77,9 @@ Plan make_plan(const scene::Scene& sc, int threads) {
   p.checkpoint_every = every(sc.real("shear.checkpoint_interval"));
   const double snap = sc.real("shear.snapshot_interval");
   p.snapshot_every = snap > 0 ? every(snap) : 0;
+  const std::string fmt = sc.choice("shear.snapshot_format");
+  p.snapshot_xyz = fmt != "vtp";
+  p.snapshot_vtp = fmt != "xyz";
   // Protocol intervals over all oscillations.
   const auto osc = sc.integer("shear.oscillations");
   double t = 0;
@@ -221,10 +225,33 @@ class ShearRun {
           sz[p] = static_cast<std::uint32_t>(agg.members[c].size());
         }
       char name[64];
-      std::snprintf(name, sizeof name, "snap_%08lld.xyz", static_cast<long long>(samples_));
-      write_extended_xyz(opt_.out_dir / "snapshots" / name, s, pl, sz);
+      if (plan_.snapshot_xyz) {
+        std::snprintf(name, sizeof name, "snap_%08lld.xyz", static_cast<long long>(samples_));
+        write_extended_xyz(opt_.out_dir / "snapshots" / name, s, pl, sz);
+      }
+      if (plan_.snapshot_vtp) {
+        std::snprintf(name, sizeof name, "snap_%08lld.vtp", static_cast<long long>(samples_));
+        write_file_atomic(opt_.out_dir / "snapshots" / name, vtk_polydata(s, pl, sz));
+        write_collection();
+      }
     }
     ++samples_;
+  }
+
+  // snapshots/snapshots.pvd: every snap_*.vtp in the folder (a resumed run's earlier ones too),
+  // in order, at time = sample index x sample interval.
+  void write_collection() const {
+    std::vector<std::pair<long long, std::string>> files;
+    for (const auto& e : std::filesystem::directory_iterator(opt_.out_dir / "snapshots")) {
+      const std::string f = e.path().filename().string();
+      if (f.size() == 17 && f.rfind("snap_", 0) == 0 && f.substr(13) == ".vtp")
+        files.emplace_back(std::stoll(f.substr(5, 8)), f);
+    }
+    std::sort(files.begin(), files.end());
+    std::vector<CollectionEntry> entries;
+    const double sample_dt = static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s;
+    for (const auto& [k, f] : files) entries.push_back({f, static_cast<double>(k) * sample_dt});
+    write_file_atomic(opt_.out_dir / "snapshots" / "snapshots.pvd", paraview_collection(entries));
   }
 
   Json stats_json() const {

@@ -15,7 +15,8 @@
 //     shear.summary_blocks block averages.
 //   Outputs in the run directory (all written atomically): stats.json (cohbench-shear-stats/1),
 //     timeseries.csv, summary.json, checkpoint.json (every shear.checkpoint_interval of simulated
-//     time and at the end), snapshots/snap_NNNNNN.xyz (opt-in, shear.snapshot_interval > 0).
+//     time and at the end), snapshots/snap_NNNNNNNN.xyz and/or .vtp + snapshots.pvd (opt-in,
+//     shear.snapshot_interval > 0; shear.snapshot_format).
 //   Restart: resume_shear(dir) continues from dir/checkpoint.json with the scene and options saved
 //     there; the resumed run reproduces the uninterrupted one bit for bit (same thread count or
 //     not: the engine is thread-count independent, src/dem/system.h).

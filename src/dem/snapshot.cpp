@@ -30,6 +30,70 @@ std::string extended_xyz(const Snapshot& s, const std::vector<std::uint64_t>& la
   return out;
 }
 
+std::string vtk_polydata(const Snapshot& s, const std::vector<std::uint64_t>& labels,
+                         const std::vector<std::uint32_t>& sizes) {
+  const std::size_t n = s.size();
+  std::string out;
+  out.reserve(200 * n + 2048);
+  char buf[256];
+  auto field = [&](const char* name, double v) {
+    std::snprintf(buf, sizeof buf,
+                  "      <DataArray type=\"Float64\" Name=\"%s\" NumberOfTuples=\"1\" format=\"ascii\">%.17g</DataArray>\n",
+                  name, v);
+    out += buf;
+  };
+  out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <PolyData>\n";
+  out += "    <FieldData>\n";
+  field("TIME", s.time_s);
+  field("shear_rate_1_s", s.shear_rate_s);
+  field("lees_edwards_offset_m", s.offset_m);
+  field("box_length_m", s.box_length_m);
+  out += "    </FieldData>\n";
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) +
+         "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  out += "      <PointData Scalars=\"radius_m\" Vectors=\"velocity_m_s\">\n";
+  out += "        <DataArray type=\"Float64\" Name=\"velocity_m_s\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto& v = s.velocity_m_s[p];
+    std::snprintf(buf, sizeof buf, "%.9e %.9e %.9e\n", v[0], v[1], v[2]);
+    out += buf;
+  }
+  out += "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"radius_m\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) {
+    std::snprintf(buf, sizeof buf, "%.6e\n", s.radius_m[p]);
+    out += buf;
+  }
+  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"agglomerate\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) out += std::to_string(labels.empty() ? -1LL : static_cast<long long>(labels[p])) + "\n";
+  out += "        </DataArray>\n        <DataArray type=\"UInt32\" Name=\"agglomerate_size\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) out += std::to_string(sizes.empty() ? 1u : sizes[p]) + "\n";
+  out += "        </DataArray>\n      </PointData>\n";
+  out += "      <Points>\n        <DataArray type=\"Float64\" Name=\"position_m\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto& r = s.position_m[p];
+    std::snprintf(buf, sizeof buf, "%.9e %.9e %.9e\n", r[0], r[1], r[2]);
+    out += buf;
+  }
+  out += "        </DataArray>\n      </Points>\n";
+  out += "      <Verts>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) out += std::to_string(p) + "\n";
+  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t p = 0; p < n; ++p) out += std::to_string(p + 1) + "\n";
+  out += "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  return out;
+}
+
+std::string paraview_collection(const std::vector<CollectionEntry>& entries) {
+  std::string out = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n  <Collection>\n";
+  char buf[512];
+  for (const auto& e : entries) {
+    std::snprintf(buf, sizeof buf, "    <DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", e.time_s, e.file.c_str());
+    out += buf;
+  }
+  out += "  </Collection>\n</VTKFile>\n";
+  return out;
+}
+
 void write_extended_xyz(const std::filesystem::path& path, const Snapshot& s,
                         const std::vector<std::uint64_t>& labels, const std::vector<std::uint32_t>& sizes) {
   write_file_atomic(path, extended_xyz(s, labels, sizes));

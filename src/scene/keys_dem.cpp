@@ -39,6 +39,10 @@ void declare_dem_keys(Schema& s) {
          "simulated time between checkpoints (a killed run loses at most this much)", shear);
   s.real("shear.snapshot_interval", 0.0, "s", Range::non_negative(),
          "particle snapshots (extended XYZ, OVITO/ParaView) every this much simulated time; 0 = off", shear);
+  s.choice("shear.snapshot_format", "xyz", {"xyz", "vtp", "both"},
+           "snapshot files: extended XYZ (OVITO, ASE), VTK PolyData .vtp with a snapshots.pvd collection "
+           "(ParaView), or both",
+           shear);
   s.integer("shear.summary_blocks", 20, Range::closed(2, 10000),
             "blocks for the standard error of the summary temperature (block averaging)", shear);
   s.add_check([](const Scene& sc) {

@@ -76,6 +76,35 @@ for f in stats.json summary.json checkpoint.json timeseries.csv; do
   checks=$((checks + 1))
   cmp -s "$TMP/a0/$f" "$TMP/a/$f" || { echo "FAIL: resume of a finished run rewrote $f"; fails=$((fails + 1)); }
 done
+# Snapshots in both formats: extended XYZ and VTK PolyData with a ParaView collection.
+expect_rc 0 "snapshots xyz+vtp" -- "$CLI" shear --quick --out "$TMP/s" --seed 7 --snapshots 0.002 --set shear.snapshot_format=both
+checks=$((checks + 1))
+if ! python3 - "$TMP/s" <<'PY'
+import glob, os, sys, xml.etree.ElementTree as ET
+d = sys.argv[1] + "/snapshots"
+xyz = sorted(glob.glob(d + "/snap_*.xyz")); vtp = sorted(glob.glob(d + "/snap_*.vtp"))
+assert len(xyz) >= 2 and [os.path.splitext(f)[0] for f in xyz] == [os.path.splitext(f)[0] for f in vtp], (xyz, vtp)
+coll = ET.parse(d + "/snapshots.pvd").getroot().find("Collection")
+sets = coll.findall("DataSet")
+assert [s.get("file") for s in sets] == [os.path.basename(f) for f in vtp]
+times = [float(s.get("timestep")) for s in sets]
+assert times == sorted(times) and len(set(times)) == len(times), times
+for f, t in zip(vtp, times):
+    root = ET.parse(f).getroot()
+    piece = root.find("PolyData/Piece")
+    n = int(piece.get("NumberOfPoints"))
+    assert n == 64 == int(open(f.replace(".vtp", ".xyz")).readline())
+    arrays = {a.get("Name"): a.text.split() for a in root.iter("DataArray")}
+    assert len(arrays["position_m"]) == 3 * n and len(arrays["velocity_m_s"]) == 3 * n
+    assert len(arrays["radius_m"]) == n and len(arrays["agglomerate_size"]) == n and len(arrays["offsets"]) == n
+    assert abs(float(arrays["TIME"][0]) - t) <= 1e-9 * max(t, 1e-300) + 1e-15, (arrays["TIME"], t)
+    # the same particles as the XYZ snapshot
+    x = open(f.replace(".vtp", ".xyz")).read().splitlines()[2].split()
+    assert abs(float(x[1]) - float(arrays["position_m"][0])) <= 1e-12 * abs(float(x[1]))
+PY
+then echo "FAIL: vtp/pvd snapshots"; fails=$((fails + 1)); fi
+expect_rc 2 "bad snapshot format exits 2" -- "$CLI" shear --quick --out "$TMP/s2" --set shear.snapshot_format=vtk
+expect_grep "$TMP/err" "shear.snapshot_format" "message names the key"
 # A checkpoint from before run_commits existed: the earlier builds are listed as unrecorded.
 expect_rc 0 "stopped run (old checkpoint)" -- "$CLI" shear --quick --out "$TMP/c" --seed 7 --stop-after-steps 3000
 python3 - "$TMP/c/checkpoint.json" <<'PY'
