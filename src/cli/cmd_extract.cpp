@@ -2,12 +2,12 @@
 // bootstrap confidence intervals and censoring bounds) from the per-replicate statistics of
 // `cohbench shear` (Sec. 2.1.3 of Kellogg et al. 2023), the inputs CSV and Figure 3.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <cmath>
 
 #include "cli/command.h"
 #include "core/atomic_file.h"
@@ -138,7 +138,14 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
   const auto& sf = x.singlet_only_breakage_fraction;
   std::cout << "breakages ending in singlets only: " << cell(sf.value) << " [" << cell(sf.lo) << ", " << cell(sf.hi)
             << "] of " << cell(x.daughter_breakages) << "; particles in agglomerates > S: "
-            << cell(x.fraction_particles_above_S.value) << "\n";
+            << cell(x.fraction_particles_above_S.value) << " (" << x.daughters_scope << ")\n";
+  if (std::isfinite(x.exchange_breakages)) {
+    const auto& xf = x.exchange_breakage_fraction;
+    const auto& sx = x.singlet_only_fraction_without_exchanges;
+    std::cout << "exchanges (fragments = the two incoming sizes): " << cell(xf.value) << " [" << cell(xf.lo) << ", "
+              << cell(xf.hi) << "]; singlets only among the other breakages: " << cell(sx.value) << " [" << cell(sx.lo)
+              << ", " << cell(sx.hi) << "]\n";
+  }
   for (const auto& n : x.notes) std::cout << "note: " << n << "\n";
   for (const auto& file : j["files"]) std::cout << "wrote " << file.get<std::string>() << "\n";
   return kExitOk;
