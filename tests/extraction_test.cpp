@@ -333,6 +333,8 @@ TEST(ExtractionDiscard, DaughtersAndFractionAboveSFollowTheKeptIntervalsWhenReco
   EXPECT_EQ(kept.singlet_only_breakage_fraction.value, 1.0);
   EXPECT_EQ(kept.singlet_only_breakage_fraction.censor, Censor::LowerBound);
   EXPECT_EQ(kept.fraction_particles_above_S.value, 0.0);
+  EXPECT_EQ(kept.fraction_above_S_by_replicate, (std::vector<double>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(all.fraction_above_S_by_replicate, (std::vector<double>{0.25, 0.25, 0.25}));
   EXPECT_EQ(kept.exchange_breakages, 0);
   EXPECT_EQ(kept.exchange_breakage_fraction.censor, Censor::UpperBound);
   // One run without per-interval figures: the whole-run ones for all, and a note says so.

@@ -486,6 +486,7 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
     rep_daughters.push_back(d);
     rep_fraction.push_back(t > 0 ? ft / t : 0.0);
   }
+  x.fraction_above_S_by_replicate = rep_fraction;
   x.daughters_scope = per_interval ? (p.discard_intervals > 0 ? "kept intervals" : "all intervals") : "whole run";
   if (!per_interval && p.discard_intervals > 0)
     x.notes.push_back("daughter distribution and fraction above S are whole-run figures: the stats.json files carry "
@@ -714,6 +715,9 @@ Table to_table(const ContinuumInputs& x, const std::string& generator) {
   t.set_meta("fraction_particles_above_S", format_number(fa.value) + " [" + format_number(fa.lo) + ", " +
                                                format_number(fa.hi) + "]");
   t.set_meta("daughters_scope", x.daughters_scope);
+  std::vector<std::string> fr;
+  for (double v : x.fraction_above_S_by_replicate) fr.push_back(format_number(v));
+  t.set_meta("fraction_particles_above_S_by_replicate", join(fr, " "));
   const auto& xf = x.exchange_breakage_fraction;
   t.set_meta("exchange_breakage_fraction", format_number(xf.value) + " [" + format_number(xf.lo) + ", " +
                                                format_number(xf.hi) + "] of " + format_number(x.daughter_breakages) +
@@ -796,6 +800,7 @@ Json to_json(const ContinuumInputs& x) {
               {"fraction_particles_above_S", num(fa.value)},
               {"fraction_particles_above_S_ci", ci(fa)},
               {"daughters_scope", x.daughters_scope},
+              {"fraction_particles_above_S_by_replicate", x.fraction_above_S_by_replicate},
               {"exchange_breakages", num(x.exchange_breakages)},
               {"exchange_breakage_fraction", num(x.exchange_breakage_fraction.value)},
               {"exchange_breakage_fraction_ci", ci(x.exchange_breakage_fraction)},

@@ -120,6 +120,9 @@ struct ContinuumInputs {
   /// What the two figures above cover: "all intervals" / "kept intervals" (per-interval figures,
   /// discard_intervals applied) or "whole run" (runs without per-interval figures).
   std::string daughters_scope;
+  /// The fraction above S of each replicate (order of `sources`, same scope): shows an ensemble
+  /// split between dispersed replicates and ones held in one agglomerate (docs/theory-dem.md §5).
+  std::vector<double> fraction_above_S_by_replicate;
   /// Breakages that ended in the two incoming sizes (member swaps; NaN when a run did not count
   /// them), their fraction, and the singlet-only fraction of the other breakages (Clopper–Pearson).
   double exchange_breakages = 0;
