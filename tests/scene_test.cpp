@@ -63,3 +63,20 @@ TEST(Scene, TomlRoundTripAndLineNumbers) {
   EXPECT_THROW(back.apply_toml("[gas]\ndensity = \"x\"\n", "h.toml"), InvalidParameter);
   EXPECT_THROW(back.apply_toml("scene = \"oscillating-shear\"\n", "i.toml"), InvalidParameter);
 }
+
+// Found by the fuzzer: a large real printed as bare digits ("600411111111111081984") read back as
+// an overflowing TOML integer. Every real must round-trip exactly, in lists too.
+TEST(Scene, TomlRoundTripOfLargeAndAwkwardReals) {
+  for (double x : {6.004111111111111e20, 1e15, 9007199254740993.0, 1e300, 123456789012345678.0, 2500.0, 6.4e-05,
+                   0.1 + 0.2, 5e-324}) {
+    Scene s = Scene::embedded(kShearScene);
+    s.set("particle.diameter", x);
+    s.set("shear.rates", std::vector<double>{x, 75.0});
+    Scene back = Scene::embedded(kShearScene);
+    ASSERT_NO_THROW(back.apply_toml(s.to_toml(), "rt")) << x;
+    EXPECT_EQ(back.real("particle.diameter"), x);
+    EXPECT_EQ(back.reals("shear.rates").front(), x);
+  }
+  // Ordinary values keep their short form.
+  EXPECT_NE(Scene::embedded(kShearScene).to_toml().find("density = 2500\n"), std::string::npos);
+}

@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -35,15 +36,29 @@ std::string type_name(const KeySpec& s) {
   throw std::logic_error("unhandled ValueType");
 }
 
+/// A real as TOML text that reads back to the same double: format_number's shortest form, except
+/// that a value printed as a bare integer of 16+ digits (to_chars picks the fixed form when it is
+/// no longer than the scientific one) is written in scientific form — TOML would read the bare
+/// digits as an integer, which overflows int64 beyond 9.2e18 and is inexact beyond 2^53.
+std::string toml_real(double x) {
+  std::string s = format_number(x);
+  if (s.find_first_of(".eEn") == std::string::npos && std::fabs(x) >= 1e15) {
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+    s.assign(buf, res.ptr);
+  }
+  return s;
+}
+
 std::string value_text(const Value& v) {
   struct V {
-    std::string operator()(double x) const { return format_number(x); }
+    std::string operator()(double x) const { return toml_real(x); }
     std::string operator()(std::int64_t x) const { return std::to_string(x); }
     std::string operator()(bool x) const { return x ? "true" : "false"; }
     std::string operator()(const std::string& x) const { return "\"" + x + "\""; }
     std::string operator()(const std::vector<double>& x) const {
       std::string s = "[";
-      for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + format_number(x[i]);
+      for (std::size_t i = 0; i < x.size(); ++i) s += (i ? ", " : "") + toml_real(x[i]);
       return s + "]";
     }
   };
