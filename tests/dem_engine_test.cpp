@@ -346,3 +346,32 @@ TEST(DemEngineCohesionTable, TableMatchesTheSurrogateToSecondOrder) {
     prev_err = err;
   }
 }
+
+// The initial random part carries no net momentum (src/dem/system.cpp random_particles): under
+// Lees-Edwards a net y-momentum is conserved and drives an x-drift that never decays, which a
+// hot start once showed as theta growing to 10x its steady value (docs/theory-dem.md section 5).
+TEST(DemEngineScene, InitialRandomPartHasZeroNetMomentumAndPyStaysZero) {
+  for (double fraction : {0.01, 4.6}) {
+    auto s = scene::Scene::embedded(scene::kShearScene);
+    s.set("shear.initial_random_fraction", fraction);
+    DemSystem sys = DemSystem::from_scene(s, 3);
+    const double l = sys.box_length(), rate = s.reals("shear.rates").front();
+    const double sd = fraction * rate * s.real("particle.diameter");
+    auto mean_peculiar = [&](int a) {
+      double m = 0, p = 0;
+      for (int i = 0; i < sys.size(); ++i) {
+        const double v = a == 0 ? sys.vx()[i] - streaming_velocity(sys.y()[i], rate, l) : (a == 1 ? sys.vy()[i] : sys.vz()[i]);
+        p += sys.masses()[i] * v;
+        m += sys.masses()[i];
+      }
+      return p / m;
+    };
+    double rms = 0;
+    for (int i = 0; i < sys.size(); ++i) rms += sys.vy()[i] * sys.vy()[i];
+    rms = std::sqrt(rms / sys.size());
+    EXPECT_NEAR(rms / sd, 1.0, 0.1) << "the random part keeps its spread";
+    for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(mean_peculiar(a)), 1e-13 * sd) << "component " << a;
+    sys.run(2000);  // pair forces and face crossings conserve P_y
+    EXPECT_LE(std::abs(mean_peculiar(1)), 1e-12 * sd) << fraction;
+  }
+}

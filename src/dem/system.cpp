@@ -865,9 +865,25 @@ std::vector<Particle> random_particles(const DemConfig& cfg, const InitialState&
                                                     : (rate0 > 0.0 ? kInitialRandomFraction * rate0 * d
                                                                    : kInitialRandomSpeedAtRest);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  for (auto& p : out) {
-    p.velocity_m_s = {streaming_velocity(p.position_m[1], rate0, l) + sd * gauss(vel_rng), sd * gauss(vel_rng),
-                      sd * gauss(vel_rng)};
+  std::vector<std::array<double, 3>> c(out.size());
+  std::array<double, 3> mean_c{0.0, 0.0, 0.0};
+  double mass = 0.0;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    c[k] = {sd * gauss(vel_rng), sd * gauss(vel_rng), sd * gauss(vel_rng)};
+    for (int a = 0; a < 3; ++a) mean_c[a] += out[k].mass_kg * c[k][a];
+    mass += out[k].mass_kg;
+  }
+  // Zero net peculiar momentum: under Lees-Edwards a net y-momentum P_y (conserved: neither the
+  // pair forces nor the face crossings change it) drives a uniform x-drift that never decays,
+  // d<v_x - u(y)>/dt = -gamma_dot P_y / M (each net upward crossing takes gamma_dot L off one
+  // particle's v_x), and theta about the imposed profile grows as (gamma_dot P_y t / M)^2 / 3. A hot
+  // start (sd = 0.022 m/s, 471 particles) left P_y/M = 1.1e-3 m/s and a drift of 0.30 m/s after
+  // 2 s; docs/theory-dem.md section 5.
+  for (int a = 0; a < 3; ++a) mean_c[a] = out.empty() ? 0.0 : mean_c[a] / mass;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    auto& p = out[k];
+    p.velocity_m_s = {streaming_velocity(p.position_m[1], rate0, l) + c[k][0] - mean_c[0], c[k][1] - mean_c[1],
+                      c[k][2] - mean_c[2]};
   }
   return out;
 }
