@@ -1,10 +1,15 @@
 // V-LE-004 — non-cohesive steady simple shear under Lees-Edwards boundaries at 75 and 200 1/s:
 // the steady granular temperature against the kinetic theory of Lun et al. (1984),
-// theta = f2 d^2 gamma_dot^2 / f5, as a ratio (e the engine's measured restitution).
+// theta = f2 d^2 gamma_dot^2 / f5, as a ratio (e the engine's measured restitution). The ratio is
+// the mean over independent replicas (seeds derive_seed(seed, k)); its standard error is the
+// replica scatter / sqrt(R), which the block error of one run understated (README).
 //
 // Run: cohbench verify --filter V-LE-004
 #include <cmath>
+#include <numeric>
+#include <vector>
 
+#include "core/rng.h"
 #include "core/table.h"
 #include "dem/gas_runs.h"
 #include "verify/registry.h"
@@ -25,6 +30,10 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
   t.add_column("theta_stderr_m2_s2", "m^2/s^2");
   t.add_column("theta_lun_m2_s2", "m^2/s^2");
   t.add_column("ratio", "-");
+  t.add_column("replicas", "-");
+  t.add_column("ratio_stderr", "-");
+  // Replicas: 2 (quick), 4 (default), 1 (full: 20 relaxation times of N = 471 each).
+  const int replicas = quick ? 2 : (ctx.depth == Depth::Full ? 1 : 4);
   std::vector<double> rates = quick ? std::vector<double>{200.0} : std::vector<double>{75.0, 200.0};
   for (double rate : rates) {
     dem::GasRunSpec spec;
@@ -43,14 +52,30 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
     spec.warmup_s = (quick ? 1.0 : (ctx.depth == Depth::Full ? 3.0 : 1.0)) * tau;
     spec.duration_s = (quick ? 1.5 : (ctx.depth == Depth::Full ? 20.0 : 2.0)) * tau;
     spec.samples = 200;
-    const auto run = dem::run_gas(spec, ctx.progress);
-    const double ratio = run.mean_theta_m2_s2 / th;
-    r.add(check_rel("theta_DEM / theta_Lun at " + std::to_string(static_cast<int>(rate)) + " 1/s", ratio, 1.0, kRelTol,
-                    0.0, "Lun 1984 first-order Chapman-Enskog in simple shear, e = 0.97, eps = 0.1"));
-    t.add_row({rate, run.mean_theta_m2_s2, run.stderr_theta_m2_s2, th, ratio});
-    r.notes.push_back("rate " + std::to_string(rate) + ": theta " + std::to_string(run.mean_theta_m2_s2) + " +- " +
-                      std::to_string(run.stderr_theta_m2_s2) + ", Lun " + std::to_string(th) + ", e_meas " +
-                      std::to_string(e_meas) + ", tau " + std::to_string(tau) + " s");
+    std::vector<double> thetas, block_err;
+    for (int k = 0; k < replicas; ++k) {
+      spec.seed = derive_seed(ctx.seed, static_cast<std::uint64_t>(k));
+      const auto run = dem::run_gas(spec, ctx.progress);
+      thetas.push_back(run.mean_theta_m2_s2);
+      block_err.push_back(run.stderr_theta_m2_s2);
+    }
+    const double n = static_cast<double>(replicas);
+    const double mean = std::accumulate(thetas.begin(), thetas.end(), 0.0) / n;
+    double var = 0;
+    for (double x : thetas) var += (x - mean) * (x - mean);
+    // replica scatter (R >= 2); one replica: its block error
+    const double se = replicas >= 2 ? std::sqrt(var / (n - 1) / n) : block_err.front();
+    const double ratio = mean / th;
+    r.add(check_rel("theta_DEM / theta_Lun at " + std::to_string(static_cast<int>(rate)) + " 1/s (mean of " +
+                        std::to_string(replicas) + ")",
+                    ratio, 1.0, kRelTol, 0.0, "Lun 1984 first-order Chapman-Enskog in simple shear, e = 0.97, eps = 0.1"));
+    t.add_row({rate, mean, se, th, ratio, n, se / th});
+    std::string each;
+    for (std::size_t k = 0; k < thetas.size(); ++k)
+      each += (k ? ", " : "") + std::to_string(thetas[k] / th) + " (block +- " + std::to_string(block_err[k] / th) + ")";
+    r.notes.push_back("rate " + std::to_string(rate) + ": theta " + std::to_string(mean) + " +- " + std::to_string(se) +
+                      " (" + std::to_string(replicas) + " replicas), Lun " + std::to_string(th) + ", e_meas " +
+                      std::to_string(e_meas) + ", tau " + std::to_string(tau) + " s; ratio per replica: " + each);
   }
   t.stamp_provenance("cohbench verify --filter V-LE-004");
   const auto path = ctx.out_dir / "V-LE-004.csv";
