@@ -79,8 +79,7 @@ std::string figure4_script(int S, double eps_lo, double eps_hi) {
        "set key autotitle columnhead noenhanced outside right\n"
        "set multiplot layout 1,2\n";
   if (!(eps_hi > eps_lo)) g << "set xrange [" << format_number(0.9 * eps_lo) << ":" << format_number(1.1 * eps_hi) << "]\n";
-  g << 
-       "set title '(a) fraction of particles in each size'\n"
+  g << "set title '(a) fraction of particles in each size'\n"
        "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel '{/Symbol f}_i'\nset logscale y\n";
   g << "plot for [k=2:" << S + 1 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
   g << "unset logscale y\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n";

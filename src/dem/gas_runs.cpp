@@ -55,19 +55,8 @@ GasRunResult run_gas(const GasRunSpec& spec, ProgressSink* progress) {
   init.diameter_m = spec.diameter_m;
   init.density_kg_m3 = spec.density_kg_m3;
   init.random_velocity_m_s = std::sqrt(spec.theta0_m2_s2);
-  auto ps = random_particles(cfg, init, spec.seed);
-  // Remove the mean peculiar velocity (zero total momentum in the streaming frame).
-  std::array<double, 3> mean{0, 0, 0};
-  for (const auto& p : ps) {
-    mean[0] += p.velocity_m_s[0] - streaming_velocity(p.position_m[1], spec.shear_rate_1_s, cfg.box_length_m);
-    mean[1] += p.velocity_m_s[1];
-    mean[2] += p.velocity_m_s[2];
-  }
-  for (auto& m : mean) m /= static_cast<double>(ps.size());
-  for (auto& p : ps)
-    for (int k = 0; k < 3; ++k) p.velocity_m_s[k] -= mean[k];
-
-  DemSystem sys(cfg, std::move(ps));
+  // (random_particles already removes the mean peculiar velocity: zero momentum in the streaming frame)
+  DemSystem sys(cfg, random_particles(cfg, init, spec.seed));
   GasRunResult r;
   r.dt_s = cfg.dt_s;
   r.box_length_m = cfg.box_length_m;

@@ -2,6 +2,7 @@
 #include "dem/shear_run.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -244,8 +245,10 @@ class ShearRun {
     std::vector<std::pair<long long, std::string>> files;
     for (const auto& e : std::filesystem::directory_iterator(opt_.out_dir / "snapshots")) {
       const std::string f = e.path().filename().string();
-      if (f.size() == 17 && f.rfind("snap_", 0) == 0 && f.substr(13) == ".vtp")
-        files.emplace_back(std::stoll(f.substr(5, 8)), f);
+      const std::string digits = f.size() == 17 ? f.substr(5, 8) : std::string();
+      if (f.rfind("snap_", 0) == 0 && f.size() == 17 && f.substr(13) == ".vtp" &&
+          std::all_of(digits.begin(), digits.end(), [](unsigned char ch) { return std::isdigit(ch) != 0; }))
+        files.emplace_back(std::stoll(digits), f);  // (other files in the folder are not ours)
     }
     std::sort(files.begin(), files.end());
     std::vector<CollectionEntry> entries;

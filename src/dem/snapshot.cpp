@@ -1,6 +1,7 @@
 // cohbench dem — extended XYZ snapshots (see snapshot.h).
 #include "dem/snapshot.h"
 
+#include <array>
 #include <cstdio>
 
 #include "core/atomic_file.h"
@@ -51,35 +52,36 @@ std::string vtk_polydata(const Snapshot& s, const std::vector<std::uint64_t>& la
   out += "    </FieldData>\n";
   out += "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" + std::to_string(n) +
          "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+  // One DataArray of n tuples; row(p) appends particle p's tuple (without the newline).
+  auto array = [&](const char* type, const char* name, int components, auto&& row) {
+    out += std::string("        <DataArray type=\"") + type + "\" Name=\"" + name + "\"";
+    if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
+    out += " format=\"ascii\">\n";
+    for (std::size_t p = 0; p < n; ++p) {
+      row(p);
+      out += '\n';
+    }
+    out += "        </DataArray>\n";
+  };
+  auto vec3 = [&](const std::array<double, 3>& v) {
+    std::snprintf(buf, sizeof buf, "%.9e %.9e %.9e", v[0], v[1], v[2]);
+    out += buf;
+  };
   out += "      <PointData Scalars=\"radius_m\" Vectors=\"velocity_m_s\">\n";
-  out += "        <DataArray type=\"Float64\" Name=\"velocity_m_s\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) {
-    const auto& v = s.velocity_m_s[p];
-    std::snprintf(buf, sizeof buf, "%.9e %.9e %.9e\n", v[0], v[1], v[2]);
+  array("Float64", "velocity_m_s", 3, [&](std::size_t p) { vec3(s.velocity_m_s[p]); });
+  array("Float64", "radius_m", 1, [&](std::size_t p) {
+    std::snprintf(buf, sizeof buf, "%.6e", s.radius_m[p]);
     out += buf;
-  }
-  out += "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"radius_m\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) {
-    std::snprintf(buf, sizeof buf, "%.6e\n", s.radius_m[p]);
-    out += buf;
-  }
-  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"agglomerate\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) out += std::to_string(labels.empty() ? -1LL : static_cast<long long>(labels[p])) + "\n";
-  out += "        </DataArray>\n        <DataArray type=\"UInt32\" Name=\"agglomerate_size\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) out += std::to_string(sizes.empty() ? 1u : sizes[p]) + "\n";
-  out += "        </DataArray>\n      </PointData>\n";
-  out += "      <Points>\n        <DataArray type=\"Float64\" Name=\"position_m\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) {
-    const auto& r = s.position_m[p];
-    std::snprintf(buf, sizeof buf, "%.9e %.9e %.9e\n", r[0], r[1], r[2]);
-    out += buf;
-  }
-  out += "        </DataArray>\n      </Points>\n";
-  out += "      <Verts>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) out += std::to_string(p) + "\n";
-  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t p = 0; p < n; ++p) out += std::to_string(p + 1) + "\n";
-  out += "        </DataArray>\n      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  });
+  array("Int64", "agglomerate", 1,
+        [&](std::size_t p) { out += std::to_string(labels.empty() ? -1LL : static_cast<long long>(labels[p])); });
+  array("UInt32", "agglomerate_size", 1, [&](std::size_t p) { out += std::to_string(sizes.empty() ? 1u : sizes[p]); });
+  out += "      </PointData>\n      <Points>\n";
+  array("Float64", "position_m", 3, [&](std::size_t p) { vec3(s.position_m[p]); });
+  out += "      </Points>\n      <Verts>\n";
+  array("Int64", "connectivity", 1, [&](std::size_t p) { out += std::to_string(p); });
+  array("Int64", "offsets", 1, [&](std::size_t p) { out += std::to_string(p + 1); });
+  out += "      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   return out;
 }
 

@@ -420,6 +420,13 @@ std::pair<double, double> interval_of(std::vector<double> boot, double point, co
   return {quantile_sorted(boot, q_lo), quantile_sorted(boot, q_hi)};
 }
 
+/// k successes of n trials as an Estimate: k/n with the exact Clopper–Pearson interval at `level`;
+/// k = n a lower bound, k = 0 an upper bound; n <= 0 or k NaN (not counted) undetermined.
+Estimate binomial_estimate(double k, double n, double level) {
+  if (!(n > 0) || std::isnan(k)) return {kNaN, kNaN, kNaN, Censor::Undetermined};
+  const auto [lo, hi] = clopper_pearson(k, n, level);
+  return {k / n, lo, hi, k == n ? Censor::LowerBound : (k == 0 ? Censor::UpperBound : Censor::None)};
+}
 }  // namespace
 
 ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps, const ExtractionParams& p,
@@ -639,28 +646,11 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
   // Exchanges (fragments = the two incoming sizes) and the singlet-only fraction of the other
   // breakages: only when every run counted them (else NaN, undetermined).
   x.exchange_breakages = exchanges ? dx : kNaN;
-  if (exchanges && db > 0) {
-    const auto [lo, hi] = clopper_pearson(dx, db, p.confidence_level);
-    x.exchange_breakage_fraction = {dx / db, lo, hi, dx == db ? Censor::LowerBound : (dx == 0 ? Censor::UpperBound : Censor::None)};
-  } else {
-    x.exchange_breakage_fraction = {kNaN, kNaN, kNaN, Censor::Undetermined};
-  }
-  if (exchanges && db - dx > 0) {
-    const auto [lo, hi] = clopper_pearson(ds, db - dx, p.confidence_level);
-    x.singlet_only_fraction_without_exchanges = {ds / (db - dx), lo, hi,
-                                                 ds == db - dx ? Censor::LowerBound : (ds == 0 ? Censor::UpperBound : Censor::None)};
-  } else {
-    x.singlet_only_fraction_without_exchanges = {kNaN, kNaN, kNaN, Censor::Undetermined};
-  }
+  x.exchange_breakage_fraction = binomial_estimate(exchanges ? dx : kNaN, db, p.confidence_level);
+  x.singlet_only_fraction_without_exchanges = binomial_estimate(exchanges ? ds : kNaN, db - dx, p.confidence_level);
   x.daughter_breakages = db;
-  if (db > 0) {
-    const auto [lo, hi] = clopper_pearson(ds, db, p.confidence_level);
-    x.singlet_only_breakage_fraction = {ds / db, lo, hi,
-                                        ds == db ? Censor::LowerBound : (ds == 0 ? Censor::UpperBound : Censor::None)};
-  } else {
-    x.singlet_only_breakage_fraction = {kNaN, kNaN, kNaN, Censor::Undetermined};
-    x.notes.push_back("no breakage observed: daughter distribution undetermined");
-  }
+  x.singlet_only_breakage_fraction = binomial_estimate(ds, db, p.confidence_level);
+  if (!(db > 0)) x.notes.push_back("no breakage observed: daughter distribution undetermined");
   const double fmean = fsum / static_cast<double>(reps.size());
   x.fraction_particles_above_S.value = fmean;
   ExtractionParams percentile = p;  // no jackknife for this one: percentile interval
@@ -707,24 +697,20 @@ Table to_table(const ContinuumInputs& x, const std::string& generator) {
   for (double v : x.number_density_m3) nn.push_back(format_number(v));
   t.set_meta("theta_by_size_m2_s2", join(th, " "));
   t.set_meta("number_density_m3", join(nn, " "));
-  const auto& sf = x.singlet_only_breakage_fraction;
-  t.set_meta("singlet_only_breakage_fraction", format_number(sf.value) + " [" + format_number(sf.lo) + ", " +
-                                                   format_number(sf.hi) + "] of " + format_number(x.daughter_breakages) +
-                                                   " breakages");
-  const auto& fa = x.fraction_particles_above_S;
-  t.set_meta("fraction_particles_above_S", format_number(fa.value) + " [" + format_number(fa.lo) + ", " +
-                                               format_number(fa.hi) + "]");
+  // "value [lo, hi]" of an estimate
+  auto est = [](const Estimate& e) {
+    return format_number(e.value) + " [" + format_number(e.lo) + ", " + format_number(e.hi) + "]";
+  };
+  const std::string of_breakages = " of " + format_number(x.daughter_breakages) + " breakages";
+  t.set_meta("singlet_only_breakage_fraction", est(x.singlet_only_breakage_fraction) + of_breakages);
+  t.set_meta("fraction_particles_above_S", est(x.fraction_particles_above_S));
   t.set_meta("daughters_scope", x.daughters_scope);
   std::vector<std::string> fr;
   for (double v : x.fraction_above_S_by_replicate) fr.push_back(format_number(v));
   t.set_meta("fraction_particles_above_S_by_replicate", join(fr, " "));
-  const auto& xf = x.exchange_breakage_fraction;
-  t.set_meta("exchange_breakage_fraction", format_number(xf.value) + " [" + format_number(xf.lo) + ", " +
-                                               format_number(xf.hi) + "] of " + format_number(x.daughter_breakages) +
-                                               " breakages (fragments = the two incoming sizes; nan: not counted by these runs)");
-  const auto& sx = x.singlet_only_fraction_without_exchanges;
-  t.set_meta("singlet_only_fraction_without_exchanges",
-             format_number(sx.value) + " [" + format_number(sx.lo) + ", " + format_number(sx.hi) + "]");
+  t.set_meta("exchange_breakage_fraction", est(x.exchange_breakage_fraction) + of_breakages +
+                                               " (fragments = the two incoming sizes; nan: not counted by these runs)");
+  t.set_meta("singlet_only_fraction_without_exchanges", est(x.singlet_only_fraction_without_exchanges));
   for (const auto& n : x.notes) t.meta.emplace_back("note", n);
   constexpr double kRel = 1e-9;  // regenerated from the same stats.json and seed: deterministic
   t.add_column("i", "-");

@@ -41,7 +41,6 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
     spec.restitution = 0.97;
     spec.shear_rate_1_s = rate;
     spec.steps_per_contact_time = quick ? 20.0 : 50.0;
-    spec.seed = ctx.seed;
     spec.threads = ctx.threads;
     const double e_meas = dem::measured_restitution(spec, 0.1);
     const double th = dem::lun_simple_shear_theta(e_meas, spec.solids_fraction, spec.diameter_m, rate);
