@@ -109,6 +109,7 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   Temperatures t;
   t.theta_by_size_m2_s2 = {1.0, 3.0};
   t.T_by_size_J = {2.0, 6.0};
+  t.theta_imposed_by_size_m2_s2 = {1.5, 3.5};
   t.count_by_size = {2, 1};
   for (double time : {0.0, 0.5, 1.0, 1.5}) {
     t.theta_particle_m2_s2 = time;  // 0, 0.5 | 1, 1.5
@@ -118,8 +119,8 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   }
   st.add_episode({Outcome::Agglomeration, 1, 1, 0.2, 0.3, {}});
   st.add_episode({Outcome::Breakage, 1, 2, 1.2, 1.3, {1, 1, 1}});
-  st.add_episode({Outcome::Breakage, 1, 2, 1.4, 1.5, {2, 1}});
-  st.add_episode({Outcome::Interrupted, 1, 1, 1.4, 1.5, {}});
+  st.add_episode({Outcome::Breakage, 1, 2, 1.4, 1.5, {2, 1}, DecidedBy::NextCollision, true});
+  st.add_episode({Outcome::Rebound, 1, 1, 1.4, 1.5, {}, DecidedBy::NextCollision});
   st.add_episode({Outcome::Rebound, 1, 3, 1.4, 1.5, {}});  // size 3 > S = 2
   const Json j = st.intervals_json();
   ASSERT_EQ(j.size(), 2u);
@@ -129,10 +130,15 @@ TEST(DemStatistics, AttributesEpisodesAndAveragesPerInterval) {
   EXPECT_DOUBLE_EQ(j[0]["exposure_m3_s"].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(j[0]["mean_number_density_m3"][0].get<double>(), 1.0);  // 2 singlets / 2 m^3
   EXPECT_EQ(j[0]["pairs"][0]["agglomerations"].get<int>(), 1);
-  EXPECT_EQ(j[1]["pairs"].size(), 2u);  // (1,1) interrupted only, (1,2)
-  EXPECT_EQ(j[1]["pairs"][0]["collisions"].get<int>(), 0);
-  EXPECT_EQ(j[1]["pairs"][0]["interrupted"].get<int>(), 1);
+  EXPECT_EQ(j[1]["pairs"].size(), 2u);  // (1,1), (1,2)
+  EXPECT_EQ(j[1]["pairs"][0]["collisions"].get<int>(), 1);
+  EXPECT_EQ(j[1]["pairs"][0]["rebounds"].get<int>(), 1);
+  EXPECT_EQ(j[1]["pairs"][0]["decided_next_collision"].get<int>(), 1);
   EXPECT_EQ(j[1]["pairs"][1]["breakages"].get<int>(), 2);
+  EXPECT_EQ(j[1]["pairs"][1]["decided_next_collision"].get<int>(), 1);
+  EXPECT_EQ(j[1]["pairs"][1]["multibody"].get<int>(), 1);
+  EXPECT_EQ(st.collisions_total(), 4u);
+  EXPECT_EQ(st.collisions_above_S_total(), 1u);
   EXPECT_EQ(j[1]["episodes_above_S"].get<int>(), 1);
   const Json d = st.daughters_json();
   EXPECT_EQ(d["breakages"].get<int>(), 2);

@@ -1,8 +1,7 @@
-// cohbench dem — collision episodes between agglomerates. Definition: events.h, docs/theory-events.md.
+// cohbench dem — collisions between agglomerates. Definition: events.h, docs/theory-events.md.
 #include "dem/events.h"
 
 #include <algorithm>
-#include <set>
 #include <string>
 
 #include "core/error.h"
@@ -10,23 +9,12 @@
 
 namespace cohbench::dem {
 
-const char* outcome_name(Outcome o) {
-  switch (o) {
-    case Outcome::Agglomeration: return "agglomeration";
-    case Outcome::Breakage: return "breakage";
-    case Outcome::Rebound: return "rebound";
-    case Outcome::Interrupted: return "interrupted";
-  }
-  throw InvalidParameter("outcome: unknown value " + std::to_string(static_cast<int>(o)));
-}
-
-void validate(const EventParams& p) {
-  require_in_range("EventParams.settle_time_s", p.settle_time_s, Range::positive(), "s");
-}
-
-EventTracker::EventTracker(EventParams p) : params_(p) { validate(params_); }
-
 namespace {
+constexpr const char* kStateFormat = "cohbench-events/2";
+constexpr double kDefaultMaxOverSettle = 10.0;  // τ_max = 10 τ_settle unless given
+constexpr double kDefaultDecideOverSettle = 0.5;  // τ_decide = τ_settle / 2 unless given
+constexpr double kTimeSlack = 1e-9;  // relative: elapsed times are differences of sample times
+
 std::vector<std::uint32_t> sorted_union(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
   std::vector<std::uint32_t> u;
   u.reserve(a.size() + b.size());
@@ -35,205 +23,322 @@ std::vector<std::uint32_t> sorted_union(const std::vector<std::uint32_t>& a, con
 }
 }  // namespace
 
-std::vector<std::uint32_t> EventTracker::signature_of(const Episode& e, const Agglomerates& agg) const {
-  // Canonical form of the partition of u: each member's group numbered by first appearance.
-  std::vector<std::uint32_t> sig(e.u.size());
-  std::map<std::uint32_t, std::uint32_t> first;
-  for (std::size_t k = 0; k < e.u.size(); ++k) {
-    const auto c = agg.component[e.u[k]];
-    auto it = first.find(c);
-    if (it == first.end()) it = first.emplace(c, static_cast<std::uint32_t>(first.size())).first;
-    sig[k] = it->second;
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::Agglomeration: return "agglomeration";
+    case Outcome::Breakage: return "breakage";
+    case Outcome::Rebound: return "rebound";
   }
-  return sig;
+  throw InvalidParameter("outcome: unknown value " + std::to_string(static_cast<int>(o)));
 }
 
-void EventTracker::assign(std::uint64_t id) {
-  for (auto p : episodes_.at(id).u) episode_of_[p] = static_cast<std::int64_t>(id);
+const char* decided_by_name(DecidedBy d) {
+  switch (d) {
+    case DecidedBy::Settled: return "settled";
+    case DecidedBy::NextCollision: return "next_collision";
+    case DecidedBy::MaxDuration: return "max_duration";
+  }
+  throw InvalidParameter("decided_by: unknown value " + std::to_string(static_cast<int>(d)));
 }
 
-std::uint64_t EventTracker::merge_into_quarantine(const std::vector<std::uint64_t>& ids,
-                                                  const std::vector<std::uint32_t>& extra, double t) {
-  // Target: the smallest-id quarantine among ids, else a new one.
-  std::uint64_t target = 0;
-  bool found = false;
-  for (auto id : ids)
-    if (episodes_.at(id).quarantine && (!found || id < target)) {
-      target = id;
-      found = true;
-    }
-  if (!found) {
-    target = next_id_++;
-    Episode q;
-    q.quarantine = true;
-    q.t_start = t;
-    episodes_.emplace(target, std::move(q));
-  }
-  Episode& q = episodes_.at(target);
-  for (auto id : ids) {
-    if (id == target) continue;
-    Episode& e = episodes_.at(id);
-    if (!e.quarantine) {  // a two-body episode disturbed by a third body: interrupted
-      EpisodeRecord r;
-      r.outcome = Outcome::Interrupted;
-      r.size_i = static_cast<int>(std::min(e.a.size(), e.b.size()));
-      r.size_j = static_cast<int>(std::max(e.a.size(), e.b.size()));
-      r.t_start_s = e.t_start;
-      r.t_end_s = t;
-      closed_.push_back(std::move(r));
-    }
-    q.u = sorted_union(q.u, e.u);
-    episodes_.erase(id);
-  }
-  std::vector<std::uint32_t> ex = extra;
-  std::sort(ex.begin(), ex.end());
-  ex.erase(std::unique(ex.begin(), ex.end()), ex.end());
-  q.u = sorted_union(q.u, ex);
-  q.t_change = t;
-  q.signature.clear();  // recomputed at the progress step
-  assign(target);
-  return target;
+void validate(const EventParams& p) {
+  require_in_range("EventParams.settle_time_s", p.settle_time_s, Range::positive(), "s");
+  if (p.max_duration_s > 0)
+    require_in_range("EventParams.max_duration_s", p.max_duration_s, Range::at_least(p.settle_time_s), "s");
+  if (p.decide_time_s >= 0)
+    require_in_range("EventParams.decide_time_s", p.decide_time_s, Range::closed(0.0, p.settle_time_s), "s");
 }
 
-void EventTracker::enforce_closure(double t, const Agglomerates& agg) {
-  // Invariant after this: every current agglomerate lies wholly inside one open episode or is free.
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (std::size_t c = 0; c < agg.count(); ++c) {
-      const auto& mem = agg.members[c];
-      // all free, or all in one episode: nothing to close (the common case)
-      if (same_for_all(mem, episode_of_)) continue;
-      std::set<std::uint64_t> eps;
-      std::vector<std::uint32_t> free;
-      for (auto p : mem) {
-        if (episode_of_[p] < 0)
-          free.push_back(p);
-        else
-          eps.insert(static_cast<std::uint64_t>(episode_of_[p]));
+EventTracker::EventTracker(EventParams p) : params_(p) {
+  validate(params_);
+  if (params_.max_duration_s <= 0) params_.max_duration_s = kDefaultMaxOverSettle * params_.settle_time_s;
+  if (params_.decide_time_s < 0) params_.decide_time_s = kDefaultDecideOverSettle * params_.settle_time_s;
+}
+
+void EventTracker::build_adjacency(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds) {
+  // Undirected CSR of the current bond graph (built at most once per sample, when needed).
+  const std::size_t n = prev_comp_.size();
+  adj_start_.assign(n + 1, 0);
+  for (const auto& [p, q] : bonds) {
+    ++adj_start_[p + 1];
+    ++adj_start_[q + 1];
+  }
+  for (std::size_t k = 0; k < n; ++k) adj_start_[k + 1] += adj_start_[k];
+  adj_.resize(adj_start_[n]);
+  std::vector<std::uint32_t> fill(adj_start_.begin(), adj_start_.end() - 1);
+  for (const auto& [p, q] : bonds) {
+    adj_[fill[p]++] = q;
+    adj_[fill[q]++] = p;
+  }
+  adj_valid_ = true;
+}
+
+void EventTracker::restricted_signature(const Episode& e, std::vector<std::uint32_t>& sig) {
+  // Components of the bond graph restricted to U, numbered by first appearance over ascending u.
+  const std::uint64_t in_u = stamp_now_ + 1, seen = stamp_now_ + 2;
+  stamp_now_ += 2;
+  for (auto p : e.u) stamp_[p] = in_u;
+  std::uint32_t groups = 0;
+  for (auto p : e.u) {
+    if (stamp_[p] != in_u) continue;
+    const std::uint32_t g = groups++;
+    stamp_[p] = seen;
+    group_[p] = g;
+    queue_.clear();
+    queue_.push_back(p);
+    for (std::size_t h = 0; h < queue_.size(); ++h) {
+      const auto x = queue_[h];
+      for (auto k = adj_start_[x]; k < adj_start_[x + 1]; ++k) {
+        const auto y = adj_[k];
+        if (stamp_[y] != in_u) continue;  // outside U, or already grouped
+        stamp_[y] = seen;
+        group_[y] = g;
+        queue_.push_back(y);
       }
-      if (eps.empty() || (eps.size() == 1 && free.empty())) continue;
-      merge_into_quarantine(std::vector<std::uint64_t>(eps.begin(), eps.end()), free, t);
-      changed = true;
     }
+  }
+  sig.resize(e.u.size());
+  for (std::size_t k = 0; k < e.u.size(); ++k) sig[k] = group_[e.u[k]];
+}
+
+void EventTracker::link(std::uint64_t id) {
+  for (auto p : episodes_.at(id).u) episodes_of_[p].push_back(id);
+}
+
+void EventTracker::unlink(std::uint64_t id) {
+  for (auto p : episodes_.at(id).u) {
+    auto& v = episodes_of_[p];
+    v.erase(std::remove(v.begin(), v.end(), id), v.end());
   }
 }
 
-void EventTracker::observe(double t, const Agglomerates& agg) {
+void EventTracker::decide(std::uint64_t id, double t, DecidedBy how) {
+  const Episode& e = episodes_.at(id);
+  if (e.signature.size() != e.u.size())
+    throw NumericalFailure("EventTracker: collision decided before its partition was recorded (internal error)");
+  EpisodeRecord r;
+  r.size_i = static_cast<int>(e.a.size());
+  r.size_j = static_cast<int>(e.b.size());
+  r.t_start_s = e.t_start;
+  r.t_end_s = t;
+  r.decided_by = how;
+  r.multibody = e.multibody;
+  r.overlapped = e.overlapped;
+  std::uint32_t groups = 0;
+  for (auto g : e.signature) groups = std::max(groups, g + 1);
+  if (groups == 1) {
+    r.outcome = Outcome::Agglomeration;
+  } else {
+    bool ab = groups == 2;
+    if (ab) {  // A wholly in one group and B wholly in the other
+      auto group_of = [&](std::uint32_t p) {
+        return e.signature[static_cast<std::size_t>(std::lower_bound(e.u.begin(), e.u.end(), p) - e.u.begin())];
+      };
+      const auto ga = group_of(e.a.front()), gb = group_of(e.b.front());
+      ab = ga != gb;
+      for (auto p : e.a) ab = ab && group_of(p) == ga;
+      for (auto p : e.b) ab = ab && group_of(p) == gb;
+    }
+    r.outcome = ab ? Outcome::Rebound : Outcome::Breakage;
+    if (!ab) {
+      std::vector<int> sizes(groups, 0);
+      for (auto g : e.signature) ++sizes[g];
+      r.fragments = std::move(sizes);
+      std::sort(r.fragments.rbegin(), r.fragments.rend());
+    }
+  }
+  ++counts_.collisions_decided;
+  switch (how) {
+    case DecidedBy::Settled: ++counts_.decided_settled; break;
+    case DecidedBy::NextCollision: ++counts_.decided_next_collision; break;
+    case DecidedBy::MaxDuration: ++counts_.decided_max_duration; break;
+  }
+  closed_.push_back(std::move(r));
+  unlink(id);
+  episodes_.erase(id);
+}
+
+void EventTracker::observe(double t, const Agglomerates& agg,
+                           const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds) {
   const std::size_t n = agg.component.size();
   if (!have_prev_) {
     have_prev_ = true;
-    episode_of_.assign(n, -1);
+    episodes_of_.assign(n, {});
   } else {
     if (n != prev_comp_.size())
       throw InvalidParameter("EventTracker: particle count changed from " + std::to_string(prev_comp_.size()) +
                              " to " + std::to_string(n));
-    // 1. Third bodies touching open episodes.
-    enforce_closure(t, agg);
-    // 2. New contacts between free agglomerates that were apart at the previous sample.
-    std::vector<bool> started(prev_members_.size(), false);
-    for (std::size_t c = 0; c < agg.count(); ++c) {
-      const auto& mem = agg.members[c];
-      if (episode_of_[mem.front()] >= 0) continue;  // wholly inside an episode (invariant)
-      if (same_for_all(mem, prev_comp_)) continue;  // one parent: no new contact (the common case)
-      std::set<std::uint32_t> parents;
-      for (auto p : mem) parents.insert(prev_comp_[p]);
-      if (parents.size() < 2) continue;
-      for (auto x : parents) started[x] = true;
-      std::vector<std::uint32_t> u;
-      for (auto x : parents) u = sorted_union(u, prev_members_[x]);
-      // Members of these parents already claimed by an episode started at this sample
-      // (a parent that split and met two bodies at once): quarantine.
-      std::set<std::uint64_t> clash;
-      for (auto p : u)
-        if (episode_of_[p] >= 0) clash.insert(static_cast<std::uint64_t>(episode_of_[p]));
-      if (parents.size() > 2 || !clash.empty()) {
-        if (parents.size() > 2) ++multibody_starts_;
-        merge_into_quarantine(std::vector<std::uint64_t>(clash.begin(), clash.end()), u, t);
-        continue;
+    stamp_.resize(n, 0);
+    group_.resize(n, 0);
+    touched_.resize(n, 0);
+    adj_valid_ = false;
+    if (bonds == prev_bonds_) {
+      // Nothing changed since the previous sample (the common case): no onset, no split, no
+      // partition change; only the time-based ends (a) and (c).
+      std::vector<std::pair<std::uint64_t, DecidedBy>> done;
+      for (const auto& [id, e] : episodes_) {
+        if (t - e.t_change >= params_.settle_time_s * (1.0 - kTimeSlack))
+          done.emplace_back(id, DecidedBy::Settled);
+        else if (t - e.t_start >= params_.max_duration_s * (1.0 - kTimeSlack))
+          done.emplace_back(id, DecidedBy::MaxDuration);
       }
-      const auto x = *parents.begin(), y = *std::next(parents.begin());
+      for (const auto& [id, how] : done) decide(id, t, how);
+      return;
+    }
+    touched_list_.clear();
+    // 1. Bond changes since the previous sample (both lists sorted by (p, q)).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> onset;  // body pairs (X < Y)
+    std::size_t a = 0, b = 0;
+    auto touch = [&](std::uint32_t p) {
+      if (!touched_[p]) touched_list_.push_back(p);
+      touched_[p] = 1;
+    };
+    auto mark = [&](const std::pair<std::uint32_t, std::uint32_t>& pq) {
+      touch(pq.first);
+      touch(pq.second);
+    };
+    while (a < bonds.size() || b < prev_bonds_.size()) {
+      if (b == prev_bonds_.size() || (a < bonds.size() && bonds[a] < prev_bonds_[b])) {  // new bond
+        const auto& [p, q] = bonds[a++];
+        if (p >= n || q >= n) throw InvalidParameter("EventTracker: bond index beyond the particle count");
+        touch(p);
+        touch(q);
+        const auto x = prev_comp_[p], y = prev_comp_[q];
+        if (x == y) {
+          ++counts_.bond_onsets_within_bodies;
+        } else {
+          ++counts_.bond_onsets_between_bodies;
+          onset.emplace_back(std::min(x, y), std::max(x, y));
+        }
+      } else if (a == bonds.size() || prev_bonds_[b] < bonds[a]) {  // broken bond
+        mark(prev_bonds_[b++]);
+      } else {
+        ++a;
+        ++b;
+      }
+    }
+    std::sort(onset.begin(), onset.end());
+    onset.erase(std::unique(onset.begin(), onset.end()), onset.end());
+    // Bodies of this sample's onsets, with the number of onsets each takes part in.
+    std::vector<std::pair<std::uint32_t, int>> bodies;
+    for (const auto& [x, y] : onset) {
+      bodies.emplace_back(x, 1);
+      bodies.emplace_back(y, 1);
+    }
+    std::sort(bodies.begin(), bodies.end());
+    {
+      std::vector<std::pair<std::uint32_t, int>> merged;
+      for (const auto& bc : bodies)
+        if (!merged.empty() && merged.back().first == bc.first)
+          ++merged.back().second;
+        else
+          merged.push_back(bc);
+      bodies.swap(merged);
+    }
+    auto onsets_of = [&](std::uint32_t x) {
+      auto it = std::lower_bound(bodies.begin(), bodies.end(), std::make_pair(x, 0));
+      return (it != bodies.end() && it->first == x) ? it->second : 0;
+    };
+    // 2. END (b): a pending collision holding a member of a body touched now is decided from the
+    //    partition of the previous sample when the onset re-joins two of its own groups, or when
+    //    that partition has been quiet for τ_decide; otherwise it goes on (overlapped).
+    std::vector<std::uint64_t> touched_eps;
+    for (const auto& [x, k] : bodies)
+      for (auto p : prev_members(x))
+        for (auto id : episodes_of_[p]) touched_eps.push_back(id);
+    std::sort(touched_eps.begin(), touched_eps.end());
+    touched_eps.erase(std::unique(touched_eps.begin(), touched_eps.end()), touched_eps.end());
+    for (auto id : touched_eps) {
+      Episode& e = episodes_.at(id);
+      auto in_u = [&](std::uint32_t body) {  // the body holds a member of U
+        for (auto p : prev_members(body))
+          if (std::binary_search(e.u.begin(), e.u.end(), p)) return true;
+        return false;
+      };
+      bool recontact = false;
+      for (const auto& [x, y] : onset) recontact = recontact || (in_u(x) && in_u(y));
+      if (recontact || t - e.t_change >= params_.decide_time_s * (1.0 - kTimeSlack)) {
+        decide(id, t, DecidedBy::NextCollision);
+      } else if (!e.overlapped) {
+        e.overlapped = true;
+        ++counts_.overlapped_collisions;
+      }
+    }
+    // 3. ONSET: one collision per pair of previous bodies.
+    std::vector<std::uint64_t> started;
+    for (const auto& [x, y] : onset) {
       Episode e;
-      e.a = prev_members_[x];
-      e.b = prev_members_[y];
-      // Order: the smaller body first (ties: the one with the smaller first member).
-      if (e.b.size() < e.a.size()) std::swap(e.a, e.b);
-      e.u = std::move(u);
-      e.t_start = t;
-      e.t_change = t;
+      e.a.assign(prev_members(x).begin(), prev_members(x).end());
+      e.b.assign(prev_members(y).begin(), prev_members(y).end());
+      if (e.b.size() < e.a.size()) std::swap(e.a, e.b);  // the smaller body first (ties: smaller first member)
+      e.u = sorted_union(e.a, e.b);
+      e.t_start = e.t_change = t;
+      e.multibody = onsets_of(x) > 1 || onsets_of(y) > 1;
+      ++counts_.collisions_started;
+      if (e.multibody) ++counts_.multibody_collisions;
       const auto id = next_id_++;
       episodes_.emplace(id, std::move(e));
-      assign(id);
+      link(id);
+      started.push_back(id);
     }
-    // Parents split over several agglomerates may leave a piece beside a free body: re-close.
-    enforce_closure(t, agg);
-    // 3. Restructuring: a free previous agglomerate now split, with no new contact.
-    for (std::size_t x = 0; x < prev_members_.size(); ++x) {
-      if (started[x]) continue;
-      const auto& mem = prev_members_[x];
+    // 4. RESTRUCTURING: a previous body split now, not met by another body, holding no member
+    //    of a pending collision.
+    for (std::size_t x = 0; x < prev_count(); ++x) {
+      const auto mem = prev_members(static_cast<std::uint32_t>(x));
       if (mem.size() < 2) continue;
-      if (same_for_all(mem, agg.component)) continue;  // still one piece (the common case)
-      bool all_free = true;
+      bool one_piece = true;  // still one piece (the common case)
+      for (auto p : mem) one_piece = one_piece && agg.component[p] == agg.component[mem.front()];
+      if (one_piece) continue;
+      if (onsets_of(static_cast<std::uint32_t>(x)) > 0) continue;
+      bool free = true;
+      for (auto p : mem) free = free && episodes_of_[p].empty();
+      if (!free) continue;
       std::map<std::uint32_t, int> pieces;
-      for (auto p : mem) {
-        all_free = all_free && episode_of_[p] < 0;
-        ++pieces[agg.component[p]];
-      }
-      if (!all_free || pieces.size() < 2) continue;
+      for (auto p : mem) ++pieces[agg.component[p]];
       RestructuringRecord r;
       r.t_s = t;
       r.size = static_cast<int>(mem.size());
       for (const auto& [c, k] : pieces) r.fragments.push_back(k);
       std::sort(r.fragments.rbegin(), r.fragments.rend());
       restructurings_.push_back(std::move(r));
+      ++counts_.restructurings;
     }
-    // 4. Progress: an episode ends when its partition has been unchanged for tau_settle.
-    constexpr double kTimeSlack = 1e-9;  // relative: t - t_change is a difference of sample times
-    std::vector<std::uint64_t> done;
+    // 5. Progress: the restricted partition of every pending collision; END (a) and (c).
+    std::vector<std::uint32_t> sig;
+    std::vector<std::pair<std::uint64_t, DecidedBy>> done;
     for (auto& [id, e] : episodes_) {
-      auto sig = signature_of(e, agg);
-      if (sig != e.signature) {  // (a new episode has t_change = t already)
-        e.t_change = t;
-        e.signature = std::move(sig);
-      }
-      if (t - e.t_change < params_.settle_time_s * (1.0 - kTimeSlack)) continue;
-      done.push_back(id);
-    }
-    for (auto id : done) {
-      Episode& e = episodes_.at(id);
-      if (e.quarantine) {
-        ++quarantines_closed_;
-      } else {
-        EpisodeRecord r;
-        r.size_i = static_cast<int>(e.a.size());
-        r.size_j = static_cast<int>(e.b.size());
-        r.t_start_s = e.t_start;
-        r.t_end_s = t;
-        std::map<std::uint32_t, std::vector<std::uint32_t>> groups;
-        for (std::size_t k = 0; k < e.u.size(); ++k) groups[e.signature[k]].push_back(e.u[k]);
-        if (groups.size() == 1) {
-          r.outcome = Outcome::Agglomeration;
-        } else {
-          bool ab = groups.size() == 2;
-          if (ab) {
-            const auto& g0 = groups.begin()->second;
-            const auto& g1 = std::next(groups.begin())->second;
-            ab = (g0 == e.a && g1 == e.b) || (g0 == e.b && g1 == e.a);
-          }
-          r.outcome = ab ? Outcome::Rebound : Outcome::Breakage;
-          if (!ab) {
-            for (const auto& [g, m] : groups) r.fragments.push_back(static_cast<int>(m.size()));
-            std::sort(r.fragments.rbegin(), r.fragments.rend());
-          }
+      bool changed = e.signature.empty();  // started at this sample
+      for (std::size_t k = 0; !changed && k < e.u.size(); ++k) changed = touched_[e.u[k]] != 0;
+      if (changed) {
+        if (!adj_valid_) build_adjacency(bonds);
+        restricted_signature(e, sig);
+        if (sig != e.signature) {
+          if (!e.signature.empty()) e.t_change = t;
+          e.signature = sig;
         }
-        closed_.push_back(std::move(r));
       }
-      for (auto p : e.u) episode_of_[p] = -1;
-      episodes_.erase(id);
+      if (t - e.t_change >= params_.settle_time_s * (1.0 - kTimeSlack))
+        done.emplace_back(id, DecidedBy::Settled);
+      else if (t - e.t_start >= params_.max_duration_s * (1.0 - kTimeSlack))
+        done.emplace_back(id, DecidedBy::MaxDuration);
     }
+    for (const auto& [id, how] : done) decide(id, t, how);
+    for (auto p : touched_list_) touched_[p] = 0;
   }
   prev_comp_ = agg.component;  // copy-assignment reuses the storage of the previous sample
-  prev_members_ = agg.members;
+  set_prev(agg);
+  prev_bonds_ = bonds;
+}
+
+void EventTracker::set_prev(const Agglomerates& agg) {
+  prev_off_.resize(agg.count() + 1);
+  prev_flat_.resize(agg.component.size());
+  std::uint32_t k = 0;
+  for (std::size_t c = 0; c < agg.count(); ++c) {
+    prev_off_[c] = k;
+    for (auto p : agg.members[c]) prev_flat_[k++] = p;
+  }
+  prev_off_[agg.count()] = k;
 }
 
 std::vector<EpisodeRecord> EventTracker::take_closed() {
@@ -248,58 +353,94 @@ std::vector<RestructuringRecord> EventTracker::take_restructurings() {
   return out;
 }
 
-std::size_t EventTracker::open_episodes() const {
-  std::size_t k = 0;
-  for (const auto& [id, e] : episodes_) k += e.quarantine ? 0 : 1;
-  return k;
-}
-
-std::size_t EventTracker::open_quarantines() const { return episodes_.size() - open_episodes(); }
-
 Json EventTracker::state() const {
-  Json j;
-  j["settle_time_s"] = params_.settle_time_s;
-  j["have_prev"] = have_prev_;
-  j["prev_comp"] = prev_comp_;
-  j["episode_of"] = episode_of_;
-  j["next_id"] = next_id_;
-  j["multibody_starts"] = multibody_starts_;
-  j["quarantines_closed"] = quarantines_closed_;
-  Json eps = Json::array();
-  for (const auto& [id, e] : episodes_)
-    eps.push_back(Json{{"id", id}, {"quarantine", e.quarantine}, {"a", e.a}, {"b", e.b}, {"u", e.u},
-                       {"t_start", e.t_start}, {"t_change", e.t_change}, {"signature", e.signature}});
-  j["episodes"] = eps;
   if (!closed_.empty() || !restructurings_.empty())
     throw InvalidParameter("EventTracker::state: closed records must be taken before a checkpoint");
+  Json j;
+  j["format"] = kStateFormat;
+  j["settle_time_s"] = params_.settle_time_s;
+  j["max_duration_s"] = params_.max_duration_s;
+  j["decide_time_s"] = params_.decide_time_s;
+  j["have_prev"] = have_prev_;
+  j["prev_comp"] = prev_comp_;
+  std::vector<std::uint32_t> flat;
+  flat.reserve(2 * prev_bonds_.size());
+  for (const auto& [p, q] : prev_bonds_) {
+    flat.push_back(p);
+    flat.push_back(q);
+  }
+  j["prev_bonds"] = flat;
+  j["next_id"] = next_id_;
+  j["counts"] = Json{{"collisions_started", counts_.collisions_started},
+                     {"collisions_decided", counts_.collisions_decided},
+                     {"bond_onsets_between_bodies", counts_.bond_onsets_between_bodies},
+                     {"bond_onsets_within_bodies", counts_.bond_onsets_within_bodies},
+                     {"multibody_collisions", counts_.multibody_collisions},
+                     {"overlapped_collisions", counts_.overlapped_collisions},
+                     {"decided_settled", counts_.decided_settled},
+                     {"decided_next_collision", counts_.decided_next_collision},
+                     {"decided_max_duration", counts_.decided_max_duration},
+                     {"restructurings", counts_.restructurings}};
+  Json eps = Json::array();
+  for (const auto& [id, e] : episodes_)
+    eps.push_back(Json{{"id", id}, {"a", e.a}, {"b", e.b}, {"t_start", e.t_start}, {"t_change", e.t_change},
+                       {"multibody", e.multibody}, {"overlapped", e.overlapped}, {"signature", e.signature}});
+  j["episodes"] = eps;
   return j;
 }
 
 void EventTracker::restore(const Json& j) {
+  const std::string fmt = j.contains("format") ? j.at("format").get<std::string>() : std::string("(none)");
+  if (fmt != kStateFormat)
+    throw InvalidParameter("checkpoint: event-tracker state format '" + fmt + "', this build reads '" + kStateFormat +
+                           "' (the collision definition changed: every onset is a collision, docs/theory-events.md); "
+                           "rerun the replicate from its start");
   params_.settle_time_s = j.at("settle_time_s").get<double>();
+  params_.max_duration_s = j.at("max_duration_s").get<double>();
+  params_.decide_time_s = j.at("decide_time_s").get<double>();
   validate(params_);
   have_prev_ = j.at("have_prev").get<bool>();
   prev_comp_ = j.at("prev_comp").get<std::vector<std::uint32_t>>();
-  episode_of_ = j.at("episode_of").get<std::vector<std::int64_t>>();
+  const auto flat = j.at("prev_bonds").get<std::vector<std::uint32_t>>();
+  prev_bonds_.clear();
+  for (std::size_t k = 0; k + 1 < flat.size(); k += 2) prev_bonds_.emplace_back(flat[k], flat[k + 1]);
   next_id_ = j.at("next_id").get<std::uint64_t>();
-  multibody_starts_ = j.at("multibody_starts").get<std::uint64_t>();
-  quarantines_closed_ = j.at("quarantines_closed").get<std::uint64_t>();
+  const auto& c = j.at("counts");
+  counts_.collisions_started = c.at("collisions_started").get<std::uint64_t>();
+  counts_.collisions_decided = c.at("collisions_decided").get<std::uint64_t>();
+  counts_.bond_onsets_between_bodies = c.at("bond_onsets_between_bodies").get<std::uint64_t>();
+  counts_.bond_onsets_within_bodies = c.at("bond_onsets_within_bodies").get<std::uint64_t>();
+  counts_.multibody_collisions = c.at("multibody_collisions").get<std::uint64_t>();
+  counts_.overlapped_collisions = c.at("overlapped_collisions").get<std::uint64_t>();
+  counts_.decided_settled = c.at("decided_settled").get<std::uint64_t>();
+  counts_.decided_next_collision = c.at("decided_next_collision").get<std::uint64_t>();
+  counts_.decided_max_duration = c.at("decided_max_duration").get<std::uint64_t>();
+  counts_.restructurings = c.at("restructurings").get<std::uint64_t>();
   // Members of the previous partition, rebuilt from prev_comp (components numbered densely).
-  std::uint32_t nc = 0;
-  for (auto c : prev_comp_) nc = std::max(nc, c + 1);
-  prev_members_.assign(nc, {});
-  for (std::uint32_t p = 0; p < prev_comp_.size(); ++p) prev_members_[prev_comp_[p]].push_back(p);
+  {
+    std::uint32_t nc = 0;
+    for (auto comp : prev_comp_) nc = std::max(nc, comp + 1);
+    Agglomerates prev;
+    prev.component = prev_comp_;
+    prev.members.assign(nc, {});
+    for (std::uint32_t p = 0; p < prev_comp_.size(); ++p) prev.members[prev_comp_[p]].push_back(p);
+    set_prev(prev);
+  }
   episodes_.clear();
+  episodes_of_.assign(prev_comp_.size(), {});
   for (const auto& ej : j.at("episodes")) {
     Episode e;
-    e.quarantine = ej.at("quarantine").get<bool>();
     e.a = ej.at("a").get<std::vector<std::uint32_t>>();
     e.b = ej.at("b").get<std::vector<std::uint32_t>>();
-    e.u = ej.at("u").get<std::vector<std::uint32_t>>();
+    e.u = sorted_union(e.a, e.b);
     e.t_start = ej.at("t_start").get<double>();
     e.t_change = ej.at("t_change").get<double>();
+    e.multibody = ej.at("multibody").get<bool>();
+    e.overlapped = ej.at("overlapped").get<bool>();
     e.signature = ej.at("signature").get<std::vector<std::uint32_t>>();
-    episodes_.emplace(ej.at("id").get<std::uint64_t>(), std::move(e));
+    const auto id = ej.at("id").get<std::uint64_t>();
+    episodes_.emplace(id, std::move(e));
+    link(id);
   }
   closed_.clear();
   restructurings_.clear();

@@ -9,12 +9,16 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/validate.h"
+#include "dem/events.h"
+#include "dem/observe_snapshot.h"
 #include "kinetic/radial_distribution.h"
 
 namespace cohbench::dem {
 
 namespace {
 constexpr int kBlocks = 10;  // block averages for the standard error of theta
+constexpr double kTrackSampleContactTimes = 0.1;  // tracker sample interval / t_c (shear.sample_contact_times)
+constexpr double kTrackSettleContactTimes = 10.0; // tau_settle / t_c (shear.settle_contact_times)
 
 double theta_of(const DemSystem& s) {
   double m = 0.0;
@@ -74,6 +78,35 @@ GasRunResult run_gas(const GasRunSpec& spec, ProgressSink* progress) {
   }
   const std::uint64_t on0 = sys.contact_onsets();
   const double t0 = sys.time();
+  // The shear pipeline's collision tracker (track_collisions): bonds = contacts (no cohesion).
+  const std::int64_t track_every =
+      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(kTrackSampleContactTimes * spec.steps_per_contact_time)));
+  EventTracker tracker(EventParams{kTrackSettleContactTimes * r.contact_time_s});
+  Agglomerates agg;
+  UnionFind uf;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bonds;
+  double t_window_end = HUGE_VAL;  // collisions starting after the window are not counted
+  auto track = [&](bool count) {
+    bonds.clear();
+    for (const auto& [i, j] : sys.bonded_pairs()) bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+    find_agglomerates(static_cast<std::size_t>(sys.size()), bonds, agg, uf);
+    const auto started0 = tracker.counts().collisions_started;
+    tracker.observe(sys.time(), agg, bonds);
+    if (count) r.tracked_started += static_cast<double>(tracker.counts().collisions_started - started0);
+    for (const auto& e : tracker.take_closed()) {
+      if (e.t_start_s <= t0 || e.t_start_s > t_window_end) continue;  // outside the window
+      if (e.size_j > 1) {  // a body in a (transient) multi-particle contact
+        r.tracked_with_clusters += 1;
+        continue;
+      }
+      r.tracked_collisions += 1;
+      (e.outcome == Outcome::Agglomeration ? r.tracked_agglomerations
+       : e.outcome == Outcome::Breakage    ? r.tracked_breakages
+                                            : r.tracked_rebounds) += 1;
+    }
+    tracker.take_restructurings();
+  };
+  if (spec.track_collisions) track(false);
   auto sample = [&]() {
     r.t_s.push_back(sys.time() - t0);
     r.theta_m2_s2.push_back(theta_of(sys));
@@ -84,14 +117,24 @@ GasRunResult run_gas(const GasRunSpec& spec, ProgressSink* progress) {
   r.theta0_sampled_m2_s2 = r.theta_m2_s2.front();
   for (std::int64_t k = 1; k <= run_steps; ++k) {
     sys.step();
+    if (spec.track_collisions && k % track_every == 0) track(true);
     if (k % every == 0 || k == run_steps) sample();
     if (progress != nullptr && k % 10000 == 0) report_progress(progress, (warm_steps + k) / total, "gas");
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double duration = sys.time() - t0;
   r.steps = sys.steps();
+  // Collisions started in the window are followed to their outcome (bounded by tau_max); the
+  // extra steps are not part of the window (nor of r.steps).
+  t_window_end = sys.time();
+  // Every collision is decided at most tau_max after its onset (END (c), events.h).
+  const auto extra = static_cast<std::int64_t>(std::ceil(tracker.params().max_duration_s / cfg.dt_s)) + track_every;
+  for (std::int64_t k = 1; spec.track_collisions && k <= extra; ++k) {
+    sys.step();
+    if (k % track_every == 0) track(false);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   r.particle_steps_per_second = wall > 0 ? static_cast<double>(r.steps) * spec.particles / wall : 0.0;
   r.cost = sys.cost();
-  const double duration = sys.time() - t0;
   r.collisions_total = r.collisions.back();
   r.collision_rate_m3_s = r.collisions_total / (volume * duration);
   // time averages (samples equally spaced; drop the first so each sample stands for one interval)

@@ -42,6 +42,10 @@ struct GasRunSpec {
   int samples = 200;                     ///< samples over duration_s (>= 10)
   std::uint64_t seed = 1;
   int threads = 0;                       ///< OpenMP threads (0: default)
+  /// Also run the shear pipeline's collision tracker (dem::EventTracker on the bond list, sampled
+  /// every K steps with K dt <= t_c/10, tau_settle = 10 t_c): the collisions it counts are what
+  /// `cohbench shear` would count (V-EXT-002).
+  bool track_collisions = false;
 };
 
 struct GasRunResult {
@@ -58,6 +62,12 @@ struct GasRunResult {
   double collisions_total = 0;                     ///< onsets in the sampling window
   double collision_rate_m3_s = 0;                  ///< omega = onsets / (V duration) [1/(m^3 s)]
   double max_energy_deviation_rel = 0;             ///< max |E - E0| / E0 over the samples
+  /// track_collisions: singlet-singlet (1,1) collisions started in the sampling window and decided
+  /// by the end of the run (the tracker keeps running past the window until they are), by outcome;
+  /// collisions with a body of two or more particles in contact at that moment, apart.
+  double tracked_collisions = 0, tracked_agglomerations = 0, tracked_breakages = 0, tracked_rebounds = 0;
+  double tracked_with_clusters = 0;
+  double tracked_started = 0;                      ///< body-pair onsets in the window (tracker)
   double particle_steps_per_second = 0;            ///< wall-clock throughput of the whole run
   CostSplit cost;
 };

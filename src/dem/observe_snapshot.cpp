@@ -131,13 +131,47 @@ void PersistentLabels::restore(std::vector<std::uint64_t> particle_labels, std::
   labels_.clear();
 }
 
-void particle_temperature(const Snapshot& s, double& theta, double& T) {
+StreamingProfile imposed_profile(const Snapshot& s) {
+  StreamingProfile u;
+  u.b_1_s = s.shear_rate_s;  // u_x = γ̇ (y − L/2): a = 0
+  return u;
+}
+
+StreamingProfile measured_profile(const Snapshot& s) {
+  // Sec. 2.1.3: "the instantaneous spatial average of velocities", as a linear profile in y. Least
+  // squares v_x ≈ a + b (y − L/2) through its 2×2 normal equations (one pass, no allocation; the
+  // centred column keeps them well conditioned), solved by Eigen's LDLT.
+  StreamingProfile u;
+  const std::size_t n = s.size();
+  if (n < 3) return imposed_profile(s);  // (no fit with fewer than three particles)
+  double sy = 0, syy = 0, sv = 0, syv = 0, my = 0, mz = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    const double y = s.position_m[p][1] - 0.5 * s.box_length_m, vx = s.velocity_m_s[p][0];
+    sy += y;
+    syy += y * y;
+    sv += vx;
+    syv += y * vx;
+    my += s.velocity_m_s[p][1];
+    mz += s.velocity_m_s[p][2];
+  }
+  Eigen::Matrix2d AtA;
+  AtA << static_cast<double>(n), sy, sy, syy;
+  const Eigen::Vector2d c = AtA.ldlt().solve(Eigen::Vector2d(sv, syv));
+  u.a_m_s = c(0);
+  u.b_1_s = c(1);
+  u.vy_m_s = my / static_cast<double>(n);
+  u.vz_m_s = mz / static_cast<double>(n);
+  return u;
+}
+
+void particle_temperature(const Snapshot& s, const StreamingProfile& u, double& theta, double& T) {
   const std::size_t n = s.size();
   double sum_c2 = 0, sum_mc2 = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const auto& v = s.velocity_m_s[p];
-    const double cx = v[0] - streaming_velocity_x(s.shear_rate_s, s.box_length_m, s.position_m[p][1]);
-    const double c2 = cx * cx + v[1] * v[1] + v[2] * v[2];
+    const double cx = v[0] - u.a_m_s - u.b_1_s * (s.position_m[p][1] - 0.5 * s.box_length_m);
+    const double cy = v[1] - u.vy_m_s, cz = v[2] - u.vz_m_s;
+    const double c2 = cx * cx + cy * cy + cz * cz;
     sum_c2 += c2;
     sum_mc2 += s.mass_kg[p] * c2;
   }
@@ -145,38 +179,40 @@ void particle_temperature(const Snapshot& s, double& theta, double& T) {
   T = n > 0 ? sum_mc2 / (3.0 * static_cast<double>(n)) : 0.0;     // T = <m C·C>/3
 }
 
-void fitted_profile_temperature(const Snapshot& s, double& a, double& b, double& theta) {
-  const auto n = static_cast<Eigen::Index>(s.size());
-  a = b = theta = 0;
-  if (n < 3) return;
-  Eigen::MatrixXd A(n, 2);
-  Eigen::VectorXd vx(n);
-  double my = 0, mz = 0;
-  for (Eigen::Index p = 0; p < n; ++p) {
-    A(p, 0) = 1.0;
-    A(p, 1) = s.position_m[p][1] - 0.5 * s.box_length_m;
-    vx(p) = s.velocity_m_s[p][0];
-    my += s.velocity_m_s[p][1];
-    mz += s.velocity_m_s[p][2];
-  }
-  my /= static_cast<double>(n);
-  mz /= static_cast<double>(n);
-  const Eigen::Vector2d c = A.colPivHouseholderQr().solve(vx);  // least squares
-  a = c(0);
-  b = c(1);
-  double sum = 0;
-  for (Eigen::Index p = 0; p < n; ++p) {
-    const double cx = vx(p) - a - b * A(p, 1);
-    const double cy = s.velocity_m_s[p][1] - my, cz = s.velocity_m_s[p][2] - mz;
-    sum += cx * cx + cy * cy + cz * cz;
-  }
-  theta = sum / (3.0 * static_cast<double>(n));
+void particle_temperature(const Snapshot& s, double& theta, double& T) {
+  particle_temperature(s, imposed_profile(s), theta, T);
 }
 
-std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg) {
+void fitted_profile_temperature(const Snapshot& s, double& a, double& b, double& theta) {
+  a = b = theta = 0;
+  if (s.size() < 3) return;
+  const StreamingProfile u = measured_profile(s);
+  a = u.a_m_s;
+  b = u.b_1_s;
+  double T = 0;
+  particle_temperature(s, u, theta, T);
+}
+
+namespace {
+/// Centre-of-mass velocity V (unwrapped frame) and height Y of every agglomerate.
+void agglomerate_centres(const Snapshot& s, const Agglomerates& agg, std::vector<Vec3>& V_out,
+                         std::vector<double>& Y_out) {
   const std::size_t n = s.size();
   const double L = s.box_length_m;
-  // Bond adjacency (CSR).
+  V_out.resize(agg.count());
+  Y_out.resize(agg.count());
+  bool all_singlets = true;
+  for (std::size_t c = 0; c < agg.count(); ++c) {
+    const auto& mem = agg.members[c];
+    if (mem.size() == 1) {  // a singlet: its own velocity and height (the common case)
+      V_out[c] = s.velocity_m_s[mem.front()];
+      Y_out[c] = s.position_m[mem.front()][1];
+    } else {
+      all_singlets = false;
+    }
+  }
+  if (all_singlets) return;
+  // Bond adjacency (CSR), for unwrapping the members of multi-particle agglomerates.
   std::vector<std::uint32_t> start(n + 1, 0), adj;
   for (const auto& [p, q] : s.bonds) {
     ++start[p + 1];
@@ -193,9 +229,10 @@ std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Ag
   std::vector<double> vx_unwrapped(n);
   std::vector<bool> seen(n, false);
   std::vector<std::uint32_t> stack;
-  std::vector<Vec3> out(agg.count());
   for (std::size_t c = 0; c < agg.count(); ++c) {
-    const auto root = agg.members[c].front();
+    const auto& mem = agg.members[c];
+    if (mem.size() == 1) continue;
+    const auto root = mem.front();
     unwrapped[root] = s.position_m[root];
     vx_unwrapped[root] = s.velocity_m_s[root][0];
     seen[root] = true;
@@ -217,7 +254,7 @@ std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Ag
     }
     double M = 0, Y = 0;
     Vec3 V{0, 0, 0};
-    for (auto p : agg.members[c]) {
+    for (auto p : mem) {
       const double m = s.mass_kg[p];
       M += m;
       Y += m * unwrapped[p][1];
@@ -225,23 +262,68 @@ std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Ag
       V[1] += m * s.velocity_m_s[p][1];
       V[2] += m * s.velocity_m_s[p][2];
     }
-    Y /= M;
     for (auto& x : V) x /= M;
-    out[c] = {V[0] - streaming_velocity_x(s.shear_rate_s, L, Y), V[1], V[2]};
+    V_out[c] = V;
+    Y_out[c] = Y / M;
   }
+}
+
+Vec3 fluctuation(const Vec3& V, double Y, const StreamingProfile& u, double L) {
+  const Vec3 m = u.at(L, Y);
+  return {V[0] - m[0], V[1] - m[1], V[2] - m[2]};
+}
+}  // namespace
+
+std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg,
+                                                     const StreamingProfile& u) {
+  std::vector<Vec3> V;
+  std::vector<double> Y;
+  agglomerate_centres(s, agg, V, Y);
+  std::vector<Vec3> out(agg.count());
+  for (std::size_t c = 0; c < agg.count(); ++c) out[c] = fluctuation(V[c], Y[c], u, s.box_length_m);
   return out;
+}
+
+std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg) {
+  return agglomerate_fluctuation_velocities(s, agg, imposed_profile(s));
 }
 
 Temperatures measure_temperatures(const Snapshot& s, const Agglomerates& agg, int max_size) {
   Temperatures t;
-  particle_temperature(s, t.theta_particle_m2_s2, t.T_particle_J);
-  double a_fit = 0;
-  fitted_profile_temperature(s, a_fit, t.fitted_shear_rate_s, t.theta_fit_m2_s2);
+  const StreamingProfile meas = measured_profile(s), imp = imposed_profile(s);
+  {  // both frames in one pass: the paper's (Sec. 2.1.3) and the imposed one
+    const std::size_t n = s.size();
+    const double half = 0.5 * s.box_length_m;
+    double c2m = 0, mc2m = 0, c2i = 0, mc2i = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+      const auto& v = s.velocity_m_s[p];
+      const double y = s.position_m[p][1] - half, m = s.mass_kg[p];
+      const double cx = v[0] - meas.a_m_s - meas.b_1_s * y, cy = v[1] - meas.vy_m_s, cz = v[2] - meas.vz_m_s;
+      const double ix = v[0] - imp.b_1_s * y;
+      const double a2 = cx * cx + cy * cy + cz * cz, i2 = ix * ix + v[1] * v[1] + v[2] * v[2];
+      c2m += a2;
+      mc2m += m * a2;
+      c2i += i2;
+      mc2i += m * i2;
+    }
+    const double k = n > 0 ? 1.0 / (3.0 * static_cast<double>(n)) : 0.0;  // θ = <C·C>/3, T = <m C·C>/3
+    t.theta_particle_m2_s2 = c2m * k;
+    t.T_particle_J = mc2m * k;
+    t.theta_imposed_m2_s2 = c2i * k;
+    t.T_imposed_J = mc2i * k;
+  }
+  t.theta_fit_m2_s2 = t.theta_particle_m2_s2;
+  t.fitted_shear_rate_s = meas.b_1_s;
+  t.drift_x_m_s = meas.a_m_s;
   const auto S = static_cast<std::size_t>(max_size);
   t.theta_by_size_m2_s2.assign(S, 0.0);
   t.T_by_size_J.assign(S, 0.0);
+  t.theta_imposed_by_size_m2_s2.assign(S, 0.0);
   t.count_by_size.assign(S, 0);
-  const auto C = agglomerate_fluctuation_velocities(s, agg);
+  std::vector<Vec3> V;
+  std::vector<double> Y;
+  agglomerate_centres(s, agg, V, Y);
+  auto sq = [](const Vec3& c) { return c[0] * c[0] + c[1] * c[1] + c[2] * c[2]; };
   for (std::size_t c = 0; c < agg.count(); ++c) {
     const std::size_t size = agg.members[c].size();
     if (size > S) {
@@ -250,18 +332,20 @@ Temperatures measure_temperatures(const Snapshot& s, const Agglomerates& agg, in
     }
     double M = 0;
     for (auto p : agg.members[c]) M += s.mass_kg[p];
-    const double c2 = C[c][0] * C[c][0] + C[c][1] * C[c][1] + C[c][2] * C[c][2];
+    const double c2 = sq(fluctuation(V[c], Y[c], meas, s.box_length_m));
     t.theta_by_size_m2_s2[size - 1] += c2 / 3.0;
     t.T_by_size_J[size - 1] += M * c2 / 3.0;
+    t.theta_imposed_by_size_m2_s2[size - 1] += sq(fluctuation(V[c], Y[c], imp, s.box_length_m)) / 3.0;
     ++t.count_by_size[size - 1];
   }
   for (std::size_t i = 0; i < S; ++i) {
     if (t.count_by_size[i] == 0) {
-      t.theta_by_size_m2_s2[i] = std::nan("");
-      t.T_by_size_J[i] = std::nan("");
+      t.theta_by_size_m2_s2[i] = t.T_by_size_J[i] = t.theta_imposed_by_size_m2_s2[i] = std::nan("");
     } else {
-      t.theta_by_size_m2_s2[i] /= static_cast<double>(t.count_by_size[i]);
-      t.T_by_size_J[i] /= static_cast<double>(t.count_by_size[i]);
+      const double k = static_cast<double>(t.count_by_size[i]);
+      t.theta_by_size_m2_s2[i] /= k;
+      t.T_by_size_J[i] /= k;
+      t.theta_imposed_by_size_m2_s2[i] /= k;
     }
   }
   return t;

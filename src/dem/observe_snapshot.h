@@ -9,7 +9,9 @@
 //     - Streaming velocity u(y) = γ̇ (y − y_ref) x̂ with y_ref = L/2 (the box centre moves with zero
 //       mean velocity); a particle at unwrapped y + kL moves with v_x + kγ̇L in the unwrapped frame.
 //     - Particle granular temperature per unit mass θ = ⟨|v − u(y)|²⟩/3 [m²/s²] (average over
-//       particles, unweighted) and in energy units T = ⟨m |v − u(y)|²⟩/3 [J].
+//       particles, unweighted) and in energy units T = ⟨m |v − u(y)|²⟩/3 [J], with u(y) the
+//       instantaneous spatial average of the velocities (a linear profile fitted to the particles,
+//       Sec. 2.1.3); θ about the imposed profile γ̇ (y − L/2) x̂ is reported beside it.
 //     - Bond: the engine's bonded pair (surface gap below the capillary rupture distance, overlap
 //       included). Agglomerate: a connected component of the bond graph (union-find).
 //     - Agglomerate velocity: the centre-of-mass velocity of its members, computed in the
@@ -113,35 +115,64 @@ class PersistentLabels {
   std::uint64_t next_ = 0;
 };
 
-/// Granular temperatures of one sample.
+/// A streaming profile u(y) = (a + b (y − L/2), v_y, v_z) [m/s] about which fluctuations are taken.
+struct StreamingProfile {
+  double a_m_s = 0;    ///< x velocity at the box centre [m/s]
+  double b_1_s = 0;    ///< shear rate du_x/dy [1/s]
+  double vy_m_s = 0;   ///< uniform y velocity [m/s]
+  double vz_m_s = 0;   ///< uniform z velocity [m/s]
+  Vec3 at(double box_length_m, double y_m) const { return {a_m_s + b_1_s * (y_m - 0.5 * box_length_m), vy_m_s, vz_m_s}; }
+};
+
+/// The imposed profile u = γ̇ (y − L/2) x̂ (no drift).
+StreamingProfile imposed_profile(const Snapshot& s);
+
+/// The instantaneous spatial average of the particles' velocities, as a linear profile: u_x = a +
+/// b (y − L/2) fitted by least squares to the v_x (Eigen QR), v_y and v_z their means. This is the
+/// local mean of Sec. 2.1.3 ("instantaneous spatial average of velocities"); docs/conventions.md.
+StreamingProfile measured_profile(const Snapshot& s);
+
+/// Granular temperatures of one sample (docs/conventions.md "Granular temperature"): the paper's
+/// θ is taken about the measured profile (measured_profile); θ about the imposed profile is kept
+/// beside it (they differ by a drift the Lees–Edwards box does not damp, docs/theory-dem.md §5).
 struct Temperatures {
-  double theta_particle_m2_s2 = 0;   ///< θ = ⟨|v − u(y)|²⟩/3 over particles [m²/s²]
-  double T_particle_J = 0;           ///< T = ⟨m |v − u(y)|²⟩/3 over particles [J]
-  /// θ_i over agglomerates of size i (centre-of-mass fluctuation), index i−1, i = 1..S; the last
-  /// slot S collects nothing above S. count_by_size[i−1] = number of agglomerates of size i.
+  double theta_particle_m2_s2 = 0;   ///< θ = ⟨|v − u_meas(y)|²⟩/3 over particles [m²/s²] (the paper's)
+  double T_particle_J = 0;           ///< T = ⟨m |v − u_meas(y)|²⟩/3 over particles [J]
+  double theta_imposed_m2_s2 = 0;    ///< θ about the imposed profile γ̇ (y − L/2) x̂ [m²/s²]
+  double T_imposed_J = 0;            ///< T about the imposed profile [J]
+  /// θ_i over agglomerates of size i (centre-of-mass fluctuation about the measured profile),
+  /// index i−1, i = 1..S; the last slot S collects nothing above S. count_by_size[i−1] = number
+  /// of agglomerates of size i.
   std::vector<double> theta_by_size_m2_s2;
   std::vector<double> T_by_size_J;
+  std::vector<double> theta_imposed_by_size_m2_s2;  ///< the same about the imposed profile
   std::vector<std::size_t> count_by_size;
   std::size_t particles_above_S = 0;  ///< particles in agglomerates larger than S
-  /// θ about the *measured* profile: u_x(y) = a + b (y − L/2) fitted by least squares to the
-  /// particles' v_x, mean v_y and v_z removed [m²/s²]; b is the measured shear rate [1/s]. Equal to
-  /// θ about the imposed profile in steady shear; differs in the transient after a rate step.
+  /// θ about the measured profile (= theta_particle_m2_s2; kept under its earlier name) and the
+  /// measured shear rate b [1/s].
   double theta_fit_m2_s2 = 0;
   double fitted_shear_rate_s = 0;
+  double drift_x_m_s = 0;             ///< a: the measured profile's x velocity at the centre [m/s]
 };
 
 /// Least-squares linear streaming profile u_x = a + b (y − L/2) of the particles' x velocities
 /// (Eigen QR), and θ about it (mean y and z velocities removed) [m/s], [1/s], [m²/s²].
 void fitted_profile_temperature(const Snapshot& s, double& a_m_s, double& b_1_s, double& theta_m2_s2);
 
-/// Particle-level θ and T about the streaming profile [m²/s²], [J].
+/// Particle-level θ and T about the imposed streaming profile [m²/s²], [J].
 void particle_temperature(const Snapshot& s, double& theta_m2_s2, double& T_J);
+/// Particle-level θ and T about a given profile [m²/s²], [J].
+void particle_temperature(const Snapshot& s, const StreamingProfile& u, double& theta_m2_s2, double& T_J);
 
 /// Agglomerate centre-of-mass fluctuation velocity C = V − u(Y) [m/s] for every component, with
-/// members unwrapped along bonds (Lees–Edwards images included). `agg` must come from s.bonds.
+/// members unwrapped along bonds (Lees–Edwards images included), about the imposed profile or a
+/// given one. `agg` must come from s.bonds.
 std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg);
+std::vector<Vec3> agglomerate_fluctuation_velocities(const Snapshot& s, const Agglomerates& agg,
+                                                     const StreamingProfile& u);
 
-/// θ, T by size (sizes 1..max_size) and particle-level θ, T for one sample.
+/// θ, T by size (sizes 1..max_size) and particle-level θ, T for one sample, about the measured
+/// profile, and about the imposed one.
 Temperatures measure_temperatures(const Snapshot& s, const Agglomerates& agg, int max_size);
 
 }  // namespace cohbench::dem

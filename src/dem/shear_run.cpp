@@ -41,10 +41,13 @@ struct Plan {
   std::int64_t sample_steps = 1;   // K
   std::int64_t total_steps = 0;
   std::int64_t output_every = 1;   // samples per time-series row
+  std::int64_t temperature_every = 1;  // samples per averaged temperature sample
   std::int64_t checkpoint_every = 1;  // samples per checkpoint
   std::int64_t snapshot_every = 0;    // samples per snapshot (0 = off)
   bool snapshot_xyz = true, snapshot_vtp = false;  // shear.snapshot_format
   double settle_time_s = 0;
+  double max_collision_s = 0;   // τ_max [s]
+  double decide_s = 0;          // τ_decide [s]
   int max_size = 5;
   int blocks = 20;
   std::vector<IntervalSpec> intervals;
@@ -68,6 +71,8 @@ Plan make_plan(const scene::Scene& sc, int threads) {
     throw InvalidParameter("shear.sample_contact_times: dt = " + format_number(dt) + " s exceeds t_c/10 = " +
                            format_number(0.1 * p.contact_time_s) + " s, so the observers cannot sample every t_c/10");
   p.settle_time_s = sc.real("shear.settle_contact_times") * p.contact_time_s;
+  p.max_collision_s = sc.real("shear.max_collision_contact_times") * p.contact_time_s;
+  p.decide_s = sc.real("shear.decide_contact_times") * p.contact_time_s;
   p.max_size = static_cast<int>(sc.integer("shear.max_size"));
   p.blocks = static_cast<int>(sc.integer("shear.summary_blocks"));
   const double sample_dt = static_cast<double>(p.sample_steps) * dt;
@@ -75,6 +80,7 @@ Plan make_plan(const scene::Scene& sc, int threads) {
     return std::max<std::int64_t>(1, std::llround(interval_s / sample_dt));
   };
   p.output_every = every(sc.real("shear.output_interval"));
+  p.temperature_every = sc.integer("shear.temperature_sample_every");
   p.checkpoint_every = every(sc.real("shear.checkpoint_interval"));
   const double snap = sc.real("shear.snapshot_interval");
   p.snapshot_every = snap > 0 ? every(snap) : 0;
@@ -97,7 +103,15 @@ Plan make_plan(const scene::Scene& sc, int threads) {
   return p;
 }
 
-void take_snapshot(const DemSystem& sys, Snapshot& s) {
+// The bond list of the last force evaluation, as (p, q) with p < q, sorted (every sample).
+void take_bonds(const DemSystem& sys, std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds) {
+  const auto& b = sys.bonded_pairs();
+  bonds.clear();
+  for (const auto& [i, j] : b) bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+}
+
+// Positions, velocities and the box state (the samples whose temperatures are measured).
+void take_kinematics(const DemSystem& sys, Snapshot& s) {
   const int n = sys.size();
   s.time_s = sys.time();
   s.box_length_m = sys.box_length();
@@ -109,11 +123,10 @@ void take_snapshot(const DemSystem& sys, Snapshot& s) {
     s.position_m[i] = sys.position(i);
     s.velocity_m_s[i] = sys.velocity(i);
   }
-  s.mass_kg = sys.masses();
-  s.radius_m = sys.radii();
-  const auto& b = sys.bonded_pairs();
-  s.bonds.clear();
-  for (const auto& [i, j] : b) s.bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
+  if (s.mass_kg.size() != static_cast<std::size_t>(n)) {  // constant through a run: copied once
+    s.mass_kg = sys.masses();
+    s.radius_m = sys.radii();
+  }
 }
 
 class ShearRun {
@@ -121,7 +134,7 @@ class ShearRun {
   ShearRun(scene::Scene sc, const ShearRunOptions& opt, std::optional<Json> checkpoint)
       : scene_(std::move(sc)), opt_(opt), plan_(make_plan(scene_, opt.threads)),
         sys_(plan_.cfg, random_particles(plan_.cfg, initial_state(scene_), derive_seed(opt.seed, opt.replicate))),
-        tracker_(EventParams{plan_.settle_time_s}),
+        tracker_(EventParams{plan_.settle_time_s, plan_.max_collision_s, plan_.decide_s}),
         stats_(plan_.max_size, static_cast<std::size_t>(sys_.size()), std::pow(sys_.box_length(), 3),
                static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s, plan_.intervals, plan_.window_start,
                plan_.window_end, plan_.blocks) {
@@ -131,13 +144,15 @@ class ShearRun {
     series_.add_column("T_J", "J");
     series_.add_column("theta_fit_m2_s2", "m^2/s^2");
     series_.add_column("fitted_shear_rate_1_s", "1/s");
+    series_.add_column("theta_imposed_m2_s2", "m^2/s^2");
+    series_.add_column("drift_x_m_s", "m/s");
     series_.add_column("agglomerates", "-");
     series_.add_column("largest_size", "-");
     for (int i = 1; i <= plan_.max_size; ++i) series_.add_column("n_" + std::to_string(i), "-");
     series_.add_column("particles_above_S", "-");
     series_.add_column("open_episodes", "-");
-    for (const char* c : {"agglomerations_cum", "breakages_cum", "rebounds_cum", "interrupted_cum",
-                          "restructurings_cum", "contact_onsets_cum"})
+    for (const char* c : {"agglomerations_cum", "breakages_cum", "rebounds_cum", "restructurings_cum",
+                          "collisions_started_cum", "contact_onsets_cum"})
       series_.add_column(c, "-");
     if (checkpoint) restore(*checkpoint);
   }
@@ -179,33 +194,53 @@ class ShearRun {
 
  private:
   void sample() {
-    take_snapshot(sys_, snap_);  // into the run's buffers: no per-sample allocation
-    const Snapshot& s = snap_;
-    find_agglomerates(s.size(), s.bonds, agg_, uf_);
+    // Every sample: bonds, agglomerates (recomputed only when the bond list changed) and the
+    // collision tracker. Temperatures, number densities and the fraction above S every
+    // temperature_every-th sample (and for output rows and snapshots): consecutive samples are
+    // t_c/10 apart, far below the collision time, so averaging every one of them adds cost, not
+    // information (docs/shear-statistics.md).
+    Snapshot& s = snap_;
+    std::swap(s.bonds, prev_bonds_);
+    take_bonds(sys_, s.bonds);
+    const double t = sys_.time();
+    if (!agg_valid_ || s.bonds != prev_bonds_) find_agglomerates(static_cast<std::size_t>(sys_.size()), s.bonds, agg_, uf_);
+    agg_valid_ = true;
     const Agglomerates& agg = agg_;
-    tracker_.observe(s.time_s, agg);
+    tracker_.observe(t, agg, s.bonds);
     // Persistent labels exist for the snapshots only (nothing else reads them): skip their
     // per-sample cost when snapshots are off.
     if (plan_.snapshot_every > 0) labels_.update(agg);
-    const Temperatures temps = measure_temperatures(s, agg, plan_.max_size);
+    const bool averaged = samples_ % plan_.temperature_every == 0;
+    const bool row_now = samples_ % plan_.output_every == 0;
+    const bool snap_now = plan_.snapshot_every > 0 && samples_ % plan_.snapshot_every == 0;
+    Temperatures temps;
+    if (averaged || row_now || snap_now) {
+      take_kinematics(sys_, s);
+      temps = measure_temperatures(s, agg, plan_.max_size);
+    }
     // The t = 0 sample only initialises the partition; statistics start with the first K steps.
-    if (samples_ > 0) stats_.add_sample(s.time_s, temps, agg);
+    if (samples_ > 0) {
+      if (averaged)
+        stats_.add_sample(t, temps, agg);
+      else
+        stats_.add_exposure(t);
+    }
     for (auto& e : tracker_.take_closed()) {
       stats_.add_episode(e);
       switch (e.outcome) {
         case Outcome::Agglomeration: ++cum_[0]; break;
         case Outcome::Breakage: ++cum_[1]; break;
         case Outcome::Rebound: ++cum_[2]; break;
-        case Outcome::Interrupted: ++cum_[3]; break;
       }
     }
     for (auto& rr : tracker_.take_restructurings()) {
       stats_.add_restructuring(rr);
-      ++cum_[4];
+      ++cum_[3];
     }
-    if (samples_ % plan_.output_every == 0) {
+    if (row_now) {
       std::vector<double> row = {s.time_s, s.shear_rate_s, temps.theta_particle_m2_s2, temps.T_particle_J,
                                  temps.theta_fit_m2_s2, temps.fitted_shear_rate_s,
+                                 temps.theta_imposed_m2_s2, temps.drift_x_m_s,
                                  static_cast<double>(agg.count())};
       std::size_t largest = 0;
       for (const auto& m : agg.members) largest = std::max(largest, m.size());
@@ -214,10 +249,11 @@ class ShearRun {
       row.push_back(static_cast<double>(temps.particles_above_S));
       row.push_back(static_cast<double>(tracker_.open_episodes()));
       for (auto c : cum_) row.push_back(static_cast<double>(c));
+      row.push_back(static_cast<double>(tracker_.counts().collisions_started));
       row.push_back(static_cast<double>(sys_.contact_onsets()));
       series_.add_row(row);
     }
-    if (plan_.snapshot_every > 0 && samples_ % plan_.snapshot_every == 0) {
+    if (snap_now) {
       std::vector<std::uint64_t> pl(s.size());
       std::vector<std::uint32_t> sz(s.size());
       for (std::size_t c = 0; c < agg.count(); ++c)
@@ -276,21 +312,60 @@ class ShearRun {
     j["dt_s"] = plan_.cfg.dt_s;
     j["steps"] = sys_.steps();
     j["sample_interval_s"] = static_cast<double>(plan_.sample_steps) * plan_.cfg.dt_s;
+    j["temperature_sample_every"] = plan_.temperature_every;
     j["intervals"] = stats_.intervals_json();
     j["daughters"] = stats_.daughters_json();
     j["restructuring_breakages"] = stats_.restructuring_breakages();
     j["fraction_particles_above_S"] = stats_.fraction_particles_above_S();
     // Additions to the format (docs/shear-statistics.md).
     j["cohesion"] = plan_.cfg.cohesion;
+    j["temperature_frame"] = "measured_profile";   // docs/conventions.md "Granular temperature"
+    j["collision_definition"] = "every-onset";     // docs/theory-events.md
     j["bond_distance_m"] = sys_.bond_distance();
     j["contact_time_s"] = plan_.contact_time_s;
     j["settle_time_s"] = plan_.settle_time_s;
-    j["multibody_starts"] = tracker_.multibody_starts();
-    j["quarantines_closed"] = tracker_.quarantines_closed();
+    j["max_collision_time_s"] = tracker_.params().max_duration_s;
+    j["decide_time_s"] = tracker_.params().decide_time_s;
     j["open_episodes_at_end"] = tracker_.open_episodes();
-    j["interrupted_total"] = stats_.interrupted_total();
     j["collisions_total"] = stats_.collisions_total();
     j["contact_onsets"] = sys_.contact_onsets();
+    j["collision_accounting"] = collision_accounting();
+    return j;
+  }
+
+  // Every collision onset between distinct bodies in exactly one class (docs/theory-events.md,
+  // "Accounting"): in the table (sizes <= S), above S, or pending at the end of the run.
+  Json collision_accounting() const {
+    const auto& c = tracker_.counts();
+    const std::uint64_t in_table = stats_.collisions_total(), above = stats_.collisions_above_S_total();
+    const std::uint64_t pending = tracker_.open_episodes();
+    const double started = static_cast<double>(c.collisions_started);
+    auto frac = [&](std::uint64_t k) { return started > 0 ? static_cast<double>(k) / started : 0.0; };
+    Json j;
+    j["contact_onsets"] = sys_.contact_onsets();  // the engine's raw count (overlap onsets, all pairs)
+    j["bond_onsets_between_bodies"] = c.bond_onsets_between_bodies;
+    j["bond_onsets_within_bodies"] = c.bond_onsets_within_bodies;
+    j["collisions_started"] = c.collisions_started;
+    j["collisions_in_table"] = in_table;
+    j["collisions_above_S"] = above;
+    j["collisions_pending_at_end"] = pending;
+    j["fraction_in_table"] = frac(in_table);
+    j["fraction_above_S"] = frac(above);
+    j["fraction_pending_at_end"] = frac(pending);
+    j["counted_fraction"] = frac(in_table + above);  // every decided collision has one outcome
+    j["balanced"] = in_table + above + pending == c.collisions_started && c.collisions_decided == in_table + above;
+    j["decided_settled"] = c.decided_settled;
+    j["decided_next_collision"] = c.decided_next_collision;
+    j["decided_max_duration"] = c.decided_max_duration;
+    j["fraction_decided_next_collision"] = frac(c.decided_next_collision);
+    j["multibody_collisions"] = c.multibody_collisions;
+    j["overlapped_collisions"] = c.overlapped_collisions;
+    j["fraction_overlapped"] = frac(c.overlapped_collisions);
+    j["restructurings"] = c.restructurings;
+    // Onsets seen at the samples (bonds) against the engine's count of overlap onsets: equal for a
+    // non-cohesive run (bond = contact) unless a contact ended and restarted within one sample.
+    const double raw = static_cast<double>(sys_.contact_onsets());
+    j["collisions_per_contact_onset"] = raw > 0 ? started / raw : 0.0;
     return j;
   }
 
@@ -302,6 +377,9 @@ class ShearRun {
     j["granular_temperature_m2_s2"] = Json{{"mean", num(th.mean)}, {"stderr", num(th.stderr_)},
                                            {"samples", th.samples}, {"blocks", th.blocks}};
     j["granular_temperature_J"] = Json{{"mean", num(T.mean)}, {"stderr", num(T.stderr_)}};
+    const auto thi = stats_.theta_imposed_window();
+    j["granular_temperature_imposed_m2_s2"] = Json{{"mean", num(thi.mean)}, {"stderr", num(thi.stderr_)}};
+    j["temperature_frame"] = "measured_profile";
     j["window_s"] = {plan_.window_start, std::min(plan_.window_end, plan_.intervals.back().t_end_s)};
     j["particle_steps_per_second"] =
         wall_now > 0 ? static_cast<double>(steps_now) * sys_.size() / wall_now : 0.0;
@@ -313,10 +391,10 @@ class ShearRun {
     j["contact_time_s"] = plan_.contact_time_s;
     j["settle_time_s"] = plan_.settle_time_s;
     j["collisions"] = stats_.collisions_total();
-    j["interrupted"] = stats_.interrupted_total();
-    const double all = static_cast<double>(stats_.collisions_total() + stats_.interrupted_total());
-    j["interrupted_fraction"] = all > 0 ? static_cast<double>(stats_.interrupted_total()) / all : 0.0;
-    j["multibody_starts"] = tracker_.multibody_starts();
+    const Json acc = collision_accounting();
+    j["collisions_started"] = acc.at("collisions_started");
+    j["counted_fraction"] = acc.at("counted_fraction");
+    j["collision_accounting"] = acc;
     j["restructuring_breakages"] = stats_.restructuring_breakages();
     j["contact_onsets"] = sys_.contact_onsets();
     const auto& c = sys_.cost();
@@ -393,9 +471,11 @@ class ShearRun {
   std::int64_t samples_ = 0;
   std::vector<std::string> run_commits_;  // builds that advanced the run, in order
   Snapshot snap_;      // per-sample scratch (contents valid only inside sample())
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> prev_bonds_;  // the previous sample's bonds
+  bool agg_valid_ = false;  // agg_ holds the partition of prev_bonds_ (false after a restore)
   Agglomerates agg_;
   UnionFind uf_;
-  std::array<std::uint64_t, 5> cum_{};  // agglomerations, breakages, rebounds, interrupted, restructurings
+  std::array<std::uint64_t, 4> cum_{};  // agglomerations, breakages, rebounds, restructurings
   double wall_s_ = 0;
   bool resumed_ = false;
 };

@@ -27,12 +27,14 @@ ShearStatistics::ShearStatistics(int max_size, std::size_t particles, double box
     iv.spec = s;
     iv.sum_theta_size.assign(S_, 0.0);
     iv.sum_T_size.assign(S_, 0.0);
+    iv.sum_theta_imposed_size.assign(S_, 0.0);
     iv.agg_samples_size.assign(S_, 0);
     iv.daughters.fragment_counts.assign(S_, 0);
     iv_.push_back(std::move(iv));
   }
   block_sum_theta_.assign(blocks_, 0.0);
   block_sum_T_.assign(blocks_, 0.0);
+  block_sum_theta_imposed_.assign(blocks_, 0.0);
   block_n_.assign(blocks_, 0);
   daughters_.fragment_counts.assign(S_, 0);
 }
@@ -84,16 +86,25 @@ int ShearStatistics::interval_of(double t) const {
 }
 
 void ShearStatistics::add_sample(double t, const Temperatures& temps, const Agglomerates& /*agg*/) {
+  const auto S = static_cast<std::size_t>(S_);
+  if (temps.count_by_size.size() != S || temps.theta_by_size_m2_s2.size() != S || temps.T_by_size_J.size() != S ||
+      temps.theta_imposed_by_size_m2_s2.size() != S)
+    throw InvalidParameter("ShearStatistics::add_sample: per-size temperatures must have S = " + std::to_string(S_) +
+                           " entries");
   Interval& iv = iv_[interval_of(t)];
   ++iv.samples;
+  ++iv.temp_samples;
   iv.sum_theta += temps.theta_particle_m2_s2;
   iv.sum_T += temps.T_particle_J;
+  iv.sum_theta_imposed += temps.theta_imposed_m2_s2;
+  iv.sum_T_imposed += temps.T_imposed_J;
   for (int i = 0; i < S_; ++i) {
     const auto c = temps.count_by_size[i];
     if (c == 0) continue;
     iv.agg_samples_size[i] += c;
     iv.sum_theta_size[i] += temps.theta_by_size_m2_s2[i] * static_cast<double>(c);
     iv.sum_T_size[i] += temps.T_by_size_J[i] * static_cast<double>(c);
+    iv.sum_theta_imposed_size[i] += temps.theta_imposed_by_size_m2_s2[i] * static_cast<double>(c);
   }
   ++samples_total_;
   const double above = static_cast<double>(temps.particles_above_S) / static_cast<double>(particles_);
@@ -103,9 +114,12 @@ void ShearStatistics::add_sample(double t, const Temperatures& temps, const Aggl
     const int b = std::min(blocks_ - 1, static_cast<int>(std::floor((t - w0_) / (w1_ - w0_) * blocks_)));
     block_sum_theta_[b] += temps.theta_particle_m2_s2;
     block_sum_T_[b] += temps.T_particle_J;
+    block_sum_theta_imposed_[b] += temps.theta_imposed_m2_s2;
     ++block_n_[b];
   }
 }
+
+void ShearStatistics::add_exposure(double t) { ++iv_[interval_of(t)].samples; }
 
 void ShearStatistics::add_episode(const EpisodeRecord& e) {
   Interval& iv = iv_[interval_of(e.t_start_s)];
@@ -117,8 +131,9 @@ void ShearStatistics::add_episode(const EpisodeRecord& e) {
       case Outcome::Agglomeration: ++pc.agglomerations; break;
       case Outcome::Breakage: ++pc.breakages; break;
       case Outcome::Rebound: ++pc.rebounds; break;
-      case Outcome::Interrupted: ++pc.interrupted; break;
     }
+    if (e.decided_by == DecidedBy::NextCollision) ++pc.decided_next_collision;
+    if (e.multibody) ++pc.multibody;
   }
   if (e.outcome == Outcome::Breakage) {  // daughter distribution of collision breakages (all sizes)
     daughters_.add(e, S_);
@@ -138,38 +153,44 @@ Json nan_to_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); 
 Json ShearStatistics::intervals_json() const {
   Json arr = Json::array();
   for (const auto& iv : iv_) {
-    const double n = static_cast<double>(iv.samples);
-    const double sampled = n * sample_dt_;
+    const double sampled = static_cast<double>(iv.samples) * sample_dt_;
+    const double n = static_cast<double>(iv.temp_samples);
     Json j;
     j["index"] = iv.spec.index;
     j["shear_rate_s"] = iv.spec.shear_rate_s;
     j["t_start_s"] = iv.spec.t_start_s;
     j["t_end_s"] = iv.spec.t_end_s;
     j["samples"] = iv.samples;
+    j["temperature_samples"] = iv.temp_samples;
     j["sampled_time_s"] = sampled;
     j["exposure_m3_s"] = sampled * volume_;
-    j["theta_particle_m2_s2"] = nan_to_null(iv.samples ? iv.sum_theta / n : NAN);
-    j["T_particle_J"] = nan_to_null(iv.samples ? iv.sum_T / n : NAN);
-    Json th = Json::array(), tt = Json::array(), nd = Json::array();
+    j["theta_particle_m2_s2"] = nan_to_null(iv.temp_samples ? iv.sum_theta / n : NAN);
+    j["T_particle_J"] = nan_to_null(iv.temp_samples ? iv.sum_T / n : NAN);
+    j["theta_imposed_particle_m2_s2"] = nan_to_null(iv.temp_samples ? iv.sum_theta_imposed / n : NAN);
+    j["T_imposed_particle_J"] = nan_to_null(iv.temp_samples ? iv.sum_T_imposed / n : NAN);
+    Json th = Json::array(), tt = Json::array(), nd = Json::array(), thi = Json::array();
     for (int i = 0; i < S_; ++i) {
       const double c = static_cast<double>(iv.agg_samples_size[i]);
       th.push_back(nan_to_null(c > 0 ? iv.sum_theta_size[i] / c : NAN));
+      thi.push_back(nan_to_null(c > 0 ? iv.sum_theta_imposed_size[i] / c : NAN));
       tt.push_back(nan_to_null(c > 0 ? iv.sum_T_size[i] / c : NAN));
-      nd.push_back(iv.samples ? c / n / volume_ : 0.0);  // time-averaged count per volume
+      nd.push_back(iv.temp_samples ? c / n / volume_ : 0.0);  // time-averaged count per volume
     }
     j["theta_by_size_m2_s2"] = th;
     j["T_by_size_J"] = tt;
+    j["theta_imposed_by_size_m2_s2"] = thi;
     j["mean_number_density_m3"] = nd;
     Json pairs = Json::array();
     for (const auto& [ij, pc] : iv.pairs)
       pairs.push_back(Json{{"i", ij.first}, {"j", ij.second}, {"collisions", pc.collisions()},
                            {"agglomerations", pc.agglomerations}, {"breakages", pc.breakages},
-                           {"rebounds", pc.rebounds}, {"interrupted", pc.interrupted}});
+                           {"rebounds", pc.rebounds}, {"decided_next_collision", pc.decided_next_collision},
+                           {"multibody", pc.multibody}});
     j["pairs"] = pairs;
     j["episodes_above_S"] = iv.episodes_above_S;
     j["restructuring_breakages"] = iv.restructurings;
     if (per_interval_daughters_) {
-      j["fraction_particles_above_S"] = iv.samples ? iv.sum_fraction_above / n : 0.0;
+      j["fraction_particles_above_S"] = iv.temp_samples ? iv.sum_fraction_above / n : 0.0;
       j["daughters"] = iv.daughters.json();
     }
     arr.push_back(std::move(j));
@@ -183,10 +204,9 @@ double ShearStatistics::fraction_particles_above_S() const {
   return samples_total_ ? sum_fraction_above_ / static_cast<double>(samples_total_) : 0.0;
 }
 
-std::uint64_t ShearStatistics::interrupted_total() const {
+std::uint64_t ShearStatistics::collisions_above_S_total() const {
   std::uint64_t k = 0;
-  for (const auto& iv : iv_)
-    for (const auto& [ij, pc] : iv.pairs) k += pc.interrupted;
+  for (const auto& iv : iv_) k += iv.episodes_above_S;
   return k;
 }
 
@@ -198,7 +218,7 @@ std::uint64_t ShearStatistics::collisions_total() const {
 }
 
 WindowMean ShearStatistics::window(int which) const {
-  const auto& sums = which == 0 ? block_sum_theta_ : block_sum_T_;
+  const auto& sums = which == 0 ? block_sum_theta_ : which == 1 ? block_sum_T_ : block_sum_theta_imposed_;
   WindowMean w;
   double total = 0;
   std::vector<double> means;
@@ -234,8 +254,12 @@ Json ShearStatistics::state() const {
   for (const auto& iv : iv_) {
     Json pairs = Json::array();
     for (const auto& [ij, pc] : iv.pairs)
-      pairs.push_back({ij.first, ij.second, pc.agglomerations, pc.breakages, pc.rebounds, pc.interrupted});
-    ivs.push_back(Json{{"samples", iv.samples}, {"sum_theta", iv.sum_theta}, {"sum_T", iv.sum_T},
+      pairs.push_back({ij.first, ij.second, pc.agglomerations, pc.breakages, pc.rebounds, pc.decided_next_collision,
+                       pc.multibody});
+    ivs.push_back(Json{{"samples", iv.samples}, {"temp_samples", iv.temp_samples}, {"sum_theta", iv.sum_theta},
+                       {"sum_T", iv.sum_T},
+                       {"sum_theta_imposed", iv.sum_theta_imposed}, {"sum_T_imposed", iv.sum_T_imposed},
+                       {"sum_theta_imposed_size", iv.sum_theta_imposed_size},
                        {"sum_theta_size", iv.sum_theta_size}, {"sum_T_size", iv.sum_T_size},
                        {"agg_samples_size", iv.agg_samples_size}, {"pairs", pairs},
                        {"episodes_above_S", iv.episodes_above_S}, {"restructurings", iv.restructurings},
@@ -245,6 +269,7 @@ Json ShearStatistics::state() const {
   j["intervals"] = ivs;
   j["block_sum_theta"] = block_sum_theta_;
   j["block_sum_T"] = block_sum_T_;
+  j["block_sum_theta_imposed"] = block_sum_theta_imposed_;
   j["block_n"] = block_n_;
   j["restructurings"] = restructurings_;
   j["breakages"] = daughters_.breakages;  // (flat keys: the checkpoint layout before Daughters)
@@ -266,15 +291,20 @@ void ShearStatistics::restore(const Json& j) {
     const auto& s = ivs[k];
     Interval& iv = iv_[k];
     iv.samples = s.at("samples").get<std::uint64_t>();
+    iv.temp_samples = s.at("temp_samples").get<std::uint64_t>();
     iv.sum_theta = s.at("sum_theta").get<double>();
     iv.sum_T = s.at("sum_T").get<double>();
+    iv.sum_theta_imposed = s.at("sum_theta_imposed").get<double>();
+    iv.sum_T_imposed = s.at("sum_T_imposed").get<double>();
+    iv.sum_theta_imposed_size = s.at("sum_theta_imposed_size").get<std::vector<double>>();
     iv.sum_theta_size = s.at("sum_theta_size").get<std::vector<double>>();
     iv.sum_T_size = s.at("sum_T_size").get<std::vector<double>>();
     iv.agg_samples_size = s.at("agg_samples_size").get<std::vector<std::uint64_t>>();
     iv.pairs.clear();
     for (const auto& p : s.at("pairs")) {
+      if (p.size() != 7) throw InvalidParameter("checkpoint statistics: pair counts from an older format");
       PairCounts pc{p[2].get<std::uint64_t>(), p[3].get<std::uint64_t>(), p[4].get<std::uint64_t>(),
-                    p[5].get<std::uint64_t>()};
+                    p[5].get<std::uint64_t>(), p[6].get<std::uint64_t>()};
       iv.pairs[{p[0].get<int>(), p[1].get<int>()}] = pc;
     }
     iv.episodes_above_S = s.at("episodes_above_S").get<std::uint64_t>();
@@ -291,6 +321,7 @@ void ShearStatistics::restore(const Json& j) {
   if (j.contains("per_interval_daughters") && !j.at("per_interval_daughters").get<bool>()) per_interval_daughters_ = false;
   block_sum_theta_ = j.at("block_sum_theta").get<std::vector<double>>();
   block_sum_T_ = j.at("block_sum_T").get<std::vector<double>>();
+  block_sum_theta_imposed_ = j.at("block_sum_theta_imposed").get<std::vector<double>>();
   block_n_ = j.at("block_n").get<std::vector<std::uint64_t>>();
   restructurings_ = j.at("restructurings").get<std::uint64_t>();
   daughters_.restore(j);

@@ -36,7 +36,10 @@ struct IntervalSpec {
 
 /// Outcome counts of one size pair.
 struct PairCounts {
-  std::uint64_t agglomerations = 0, breakages = 0, rebounds = 0, interrupted = 0;
+  std::uint64_t agglomerations = 0, breakages = 0, rebounds = 0;
+  /// Of these, decided by the next collision of a member (END (b), events.h) and started
+  /// together with another collision of one of the bodies (multibody).
+  std::uint64_t decided_next_collision = 0, multibody = 0;
   std::uint64_t collisions() const { return agglomerations + breakages + rebounds; }
 };
 
@@ -70,8 +73,12 @@ class ShearStatistics {
   ShearStatistics(int max_size, std::size_t particles, double box_volume_m3, double sample_interval_s,
                   std::vector<IntervalSpec> intervals, double window_start_s, double window_end_s, int blocks);
 
-  /// One observer sample at time t [s] (its interval is the one holding t).
+  /// One observer sample at time t [s] (its interval is the one holding t): exposure and the
+  /// sampled averages (temperatures, number densities, fraction above S).
   void add_sample(double t_s, const Temperatures& temps, const Agglomerates& agg);
+  /// One observer sample that adds exposure only (the temperatures are averaged over every
+  /// shear.temperature_sample_every-th sample: consecutive samples, t_c/10 apart, are redundant).
+  void add_exposure(double t_s);
   void add_episode(const EpisodeRecord& e);
   void add_restructuring(const RestructuringRecord& r);
 
@@ -80,12 +87,14 @@ class ShearStatistics {
   Json daughters_json() const;
   std::uint64_t restructuring_breakages() const { return restructurings_; }
   double fraction_particles_above_S() const;
-  std::uint64_t interrupted_total() const;
-  std::uint64_t collisions_total() const;
+  std::uint64_t collisions_total() const;       ///< decided collisions of pairs i <= j <= S
+  std::uint64_t collisions_above_S_total() const;  ///< decided collisions with a body > S
 
   /// θ [m²/s²] and T [J] of particles over the summary window (block-average standard error).
   WindowMean theta_window() const { return window(0); }
   WindowMean T_window() const { return window(1); }
+  /// θ about the imposed profile over the summary window [m²/s²].
+  WindowMean theta_imposed_window() const { return window(2); }
 
   /// Complete state (bit-exact) for checkpoints and its inverse.
   Json state() const;
@@ -94,9 +103,11 @@ class ShearStatistics {
  private:
   struct Interval {
     IntervalSpec spec;
-    std::uint64_t samples = 0;
+    std::uint64_t samples = 0;        // exposure samples
+    std::uint64_t temp_samples = 0;   // samples of the averages (add_sample)
     double sum_theta = 0, sum_T = 0;
-    std::vector<double> sum_theta_size, sum_T_size;
+    double sum_theta_imposed = 0, sum_T_imposed = 0;  // about the imposed profile (extra columns)
+    std::vector<double> sum_theta_size, sum_T_size, sum_theta_imposed_size;
     std::vector<std::uint64_t> agg_samples_size;  // Σ over samples of the number of size-i agglomerates
     std::map<std::pair<int, int>, PairCounts> pairs;
     std::uint64_t episodes_above_S = 0;
@@ -113,7 +124,7 @@ class ShearStatistics {
   std::vector<Interval> iv_;
   double w0_, w1_;
   int blocks_;
-  std::vector<double> block_sum_theta_, block_sum_T_;
+  std::vector<double> block_sum_theta_, block_sum_T_, block_sum_theta_imposed_;
   std::vector<std::uint64_t> block_n_;
   std::uint64_t restructurings_ = 0;
   Daughters daughters_;

@@ -566,6 +566,18 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
   }
   report_progress(progress, 1.0, "bootstrap");
   if (U < 2) x.notes.push_back("fewer than two resampling units: no confidence intervals");
+  {  // replicates made under different conventions (docs/conventions.md; issue 12)
+    bool frames = true, defs = true;
+    for (const auto& r : reps) {
+      frames = frames && r.temperature_frame == reps.front().temperature_frame;
+      defs = defs && r.collision_definition == reps.front().collision_definition;
+    }
+    if (!frames) x.notes.push_back("replicates take theta in different frames (temperature_frame differs): mixed conventions");
+    if (!defs) x.notes.push_back("replicates count collisions by different definitions (collision_definition differs)");
+    if (reps.front().collision_definition == "episodes+quarantine")
+      x.notes.push_back("stats.json from before issue 12: collisions touched by a third body were discarded "
+                        "(docs/theory-events.md); d_ij is biased low");
+  }
 
   // 4. Pairs: estimates, intervals, censoring.
   const double cl = p.censor_confidence;

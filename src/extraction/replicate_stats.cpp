@@ -95,6 +95,12 @@ ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin)
     fail(origin, "format", "= " + fmt.dump() + ": expected \"" + kShearStatsFormat + "\"");
   if (doc.contains("commit") && doc["commit"].is_string()) r.commit = doc["commit"].get<std::string>();
   if (doc.contains("date") && doc["date"].is_string()) r.date = doc["date"].get<std::string>();
+  r.temperature_frame = doc.contains("temperature_frame") && doc["temperature_frame"].is_string()
+                            ? doc["temperature_frame"].get<std::string>()
+                            : "imposed_profile";
+  r.collision_definition = doc.contains("collision_definition") && doc["collision_definition"].is_string()
+                               ? doc["collision_definition"].get<std::string>()
+                               : "episodes+quarantine";
   if (doc.contains("seed") && doc["seed"].is_number_unsigned()) r.seed = doc["seed"].get<std::uint64_t>();
   else if (doc.contains("seed") && doc["seed"].is_number_integer()) r.seed = static_cast<std::uint64_t>(doc["seed"].get<std::int64_t>());
   if (doc.contains("replicate") && doc["replicate"].is_number_integer()) r.replicate = doc["replicate"].get<int>();

@@ -1,6 +1,7 @@
 // Scene keys: DEM engine and oscillating-shear protocol (Sec. 2.1.1-2.1.2, Table 1). Owned by src/dem.
 #include "scene/scene.h"
 #include "core/error.h"
+#include "core/validate.h"
 
 namespace cohbench::scene {
 
@@ -22,10 +23,11 @@ void declare_dem_keys(Schema& s) {
   s.real_list("shear.durations", {1.0, 1.0}, "s", Range::positive(), 1, 1000,
               "duration of each step in shear.rates (Sec. 2.1.1: 1 s intervals)", shear);
   s.integer("shear.oscillations", 5, Range::at_least(1), "number of oscillations per replicate (Sec. 2.1.3)", shear);
-  s.real("shear.initial_random_fraction", 0.01, "-", Range::closed(0.0, 1e4),
-         "initial random velocity: standard deviation of each component as a fraction of gamma_dot_0 d (0.01: the "
-         "cold start of the issue, whose first 75 1/s interval forms one box-spanning agglomerate, docs/theory-dem.md "
-         "sec. 5; about 4.6 starts near the steady 75 1/s temperature)",
+  s.real("shear.initial_random_fraction", 4.6, "-", Range::closed(0.0, 1e4),
+         "initial random velocity: standard deviation of each component as a fraction of gamma_dot_0 d. 4.6 "
+         "(default) starts near the steady 75 1/s temperature, a hot start that stays dispersed (issue 12, "
+         "docs/errata.md); 0.01 is the earlier cold start, whose first 75 1/s interval bonds every particle into "
+         "one box-spanning agglomerate that survived all 10 s in 3 of 10 replicates (docs/theory-dem.md sec. 5)",
          shear);
   s.integer("shear.replicates", 10, Range::at_least(1), "replicates in the paper's ensemble (Sec. 2.1.3)", shear);
   // Observers and outputs of `cohbench shear` (owned by the observers room, src/dem/shear_run.h).
@@ -33,6 +35,19 @@ void declare_dem_keys(Schema& s) {
          "observer sample interval K*dt as a fraction of t_c (K*dt <= t_c/10: no contact born and ended unseen)", shear);
   s.real("shear.settle_contact_times", 10.0, "-", Range::closed(1.0, 1000.0),
          "tau_settle / t_c: quiet time that ends a collision episode (docs/theory-events.md)", shear);
+  s.real("shear.decide_contact_times", 5.0, "-", Range::closed(0.0, 1000.0),
+         "tau_decide / t_c: a pending collision touched by a new one is decided then if its partition has been "
+         "quiet this long (its contact is over), else it goes on, flagged overlapped (docs/theory-events.md); <= "
+         "shear.settle_contact_times",
+         shear);
+  s.real("shear.max_collision_contact_times", 100.0, "-", Range::closed(1.0, 1e5),
+         "tau_max / t_c: a collision still rearranging this long after its onset is decided from its partition "
+         "then (docs/theory-events.md); >= shear.settle_contact_times",
+         shear);
+  s.integer("shear.temperature_sample_every", 10, Range::closed(1, 1000000),
+            "temperatures, number densities and the fraction above S are averaged over every this-many-th observer "
+            "sample (events use every sample; consecutive samples are t_c/10 apart, far below the collision time)",
+            shear);
   s.integer("shear.max_size", 5, Range::closed(1, 1000), "S, largest agglomerate size tabulated (docs/conventions.md)", shear);
   s.real("shear.output_interval", 1e-3, "s", Range::positive(), "time-series (CSV) row interval", shear);
   s.real("shear.checkpoint_interval", 0.1, "s", Range::positive(),
@@ -45,6 +60,17 @@ void declare_dem_keys(Schema& s) {
            shear);
   s.integer("shear.summary_blocks", 20, Range::closed(2, 10000),
             "blocks for the standard error of the summary temperature (block averaging)", shear);
+  s.add_check([](const Scene& sc) {
+    if (!sc.has("shear.max_collision_contact_times")) return;
+    const double mx = sc.real("shear.max_collision_contact_times"), st = sc.real("shear.settle_contact_times");
+    const double de = sc.real("shear.decide_contact_times");
+    if (de > st)
+      throw InvalidParameter("scene key shear.decide_contact_times = " + format_number(de) +
+                             ": must be <= shear.settle_contact_times = " + format_number(st));
+    if (mx < st)
+      throw InvalidParameter("scene key shear.max_collision_contact_times = " + format_number(mx) +
+                             ": must be >= shear.settle_contact_times = " + format_number(st));
+  });
   s.add_check([](const Scene& sc) {
     if (!sc.has("shear.rates")) return;
     const auto& r = sc.reals("shear.rates");

@@ -1,5 +1,6 @@
 // V-EXT-002 — DEM elastic gas through the extraction: replicates of an elastic, cohesionless gas
-// (dem::run_gas, e = 1, no shear) are turned into per-replicate statistics and extracted; the
+// (dem::run_gas, e = 1, no shear), their collisions counted by the shear pipeline's tracker
+// (dem::EventTracker, as `cohbench shear` counts them), are turned into per-replicate statistics and extracted; the
 // collision cylinder diameter d_11 from Eq. (17) inverted (Lebowitz g0 at the measured ε, the
 // extraction's default) must equal the true particle diameter.
 //
@@ -19,6 +20,7 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;                 // statistical acceptance from the bootstrap CI
 constexpr double kSoftnessAllowance = 0.003;    // soft-sphere effective-diameter shift (V-LE-002 README)
+constexpr double kCountedFraction = 0.97;       // issue 12: >= 97 % of onsets counted as collisions
 }  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas gives d_11 = true diameter") {
@@ -33,7 +35,9 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
   spec.duration_s = quick ? 0.004 : 0.02;
   spec.samples = 100;
   spec.threads = ctx.threads;
+  spec.track_collisions = true;  // collisions counted by the shear pipeline's tracker
   double box_volume = 0;
+  double tracked = 0, onsets = 0, non_rebounds = 0;
   for (int k = 0; k < replicates; ++k) {
     spec.seed = ctx.seed + static_cast<std::uint64_t>(k);
     const dem::GasRunResult run = dem::run_gas(spec, nullptr);
@@ -54,10 +58,15 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
     iv.theta_particle_m2_s2 = run.mean_theta_m2_s2;
     iv.theta_by_size_m2_s2 = {run.mean_theta_m2_s2};
     iv.number_density_m3 = {run.number_density_m3};
-    extraction::PairCounts c;
-    c.collisions = run.collisions_total;
-    c.rebounds = run.collisions_total;  // elastic, cohesionless: every collision rebounds
+    extraction::PairCounts c;  // from dem::EventTracker, the counts `cohbench shear` writes
+    c.collisions = run.tracked_collisions;
+    c.agglomerations = run.tracked_agglomerations;
+    c.breakages = run.tracked_breakages;
+    c.rebounds = run.tracked_rebounds;
     iv.pairs = {c};
+    tracked += run.tracked_collisions + run.tracked_with_clusters;
+    onsets += run.collisions_total;
+    non_rebounds += run.tracked_agglomerations + run.tracked_breakages;
     r.intervals.push_back(iv);
     reps.push_back(std::move(r));
     report_progress(ctx.progress, (k + 1.0) / replicates, "V-EXT-002 gas replicates");
@@ -76,6 +85,11 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
   const double tol = kSigmas * half_ci / 1.96 + kSoftnessAllowance + shift;
   res.add(check_rel("d_11 from the extraction [m]", d.value, spec.diameter_m, tol, 0.0,
                     "3 sigma (bootstrap) + 0.3% soft-sphere shift + PY-vs-CS g0 shift " + format_number(shift)));
+  res.add(check_ge("tracked collisions / engine contact onsets", tracked / onsets, kCountedFraction,
+                   "every onset between distinct bodies is one collision (issue 12); multi-contacts and "
+                   "contacts re-formed within one sample interval make the rest"));
+  res.add(check_true("no (1,1) agglomeration or breakage in an elastic non-cohesive gas", non_rebounds == 0,
+                     "two singlets can only rebound"));
   res.add(check_true("v_a and v_b flagged (no agglomeration, no breakage)",
                      x.pairs[0].v_a_crit_m_s.censor == extraction::Censor::UpperBound &&
                          x.pairs[0].v_b_crit_m_s.censor == extraction::Censor::LowerBound,
@@ -90,6 +104,8 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
   t.set_meta("d_11_m", format_number(d.value) + " [" + format_number(d.lo) + ", " + format_number(d.hi) + "]");
   t.write(ctx.out_dir / "V-EXT-002.csv");
   res.csv_files.push_back(ctx.out_dir / "V-EXT-002.csv");
+ res.notes.push_back("tracked collisions " + format_number(tracked) + " of " + format_number(onsets) +
+                      " engine onsets (" + format_number(tracked / onsets) + ")");
   res.notes.push_back("d_11/d = " + format_number(d.value / spec.diameter_m) + ", 95% CI [" +
                       format_number(d.lo / spec.diameter_m) + ", " + format_number(d.hi / spec.diameter_m) + "], g0 PY " +
                       format_number(g_py));

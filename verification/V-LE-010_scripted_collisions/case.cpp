@@ -6,7 +6,9 @@
 // final state); below 0.5 v* one agglomeration, above 2 v* one rebound, a glancing contact one
 // rebound, a doublet struck at 100 v* one breakage whose fragments equal the final partition,
 // a singlet captured by a triplet with two contacts one agglomeration, three singlets meeting at
-// once one multibody start and no counted collision; the same outcomes at tau_settle = 5 and 20 t_c.
+// once one multibody collision per onset (all rebounds), a stuck pair hit by a third singlet after
+// its contact one agglomeration plus one (1,2) collision (and hit during it: both counted); the same
+// outcomes at tau_settle = 5 and 20 t_c.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -63,7 +65,8 @@ Particle make(const Setup& s, std::int64_t id, std::array<double, 3> r, std::arr
 
 struct Outcomes {
   std::vector<EpisodeRecord> records;
-  std::uint64_t multibody = 0;
+  std::uint64_t multibody = 0;  // collisions started together with another one of the same body
+  std::uint64_t started = 0;    // collisions started (body-pair onsets)
   std::vector<int> final_sizes;  // final partition, sizes descending
   std::uint64_t onsets = 0;
   std::size_t open = 0;
@@ -87,18 +90,19 @@ Outcomes run(const Setup& s, std::vector<Particle> ps, double duration, double s
     }
     o.max_bonds_of_last = std::max(o.max_bonds_of_last, static_cast<double>(last_bonds));
     const auto agg = find_agglomerates(n, b);
-    tr.observe(sys.time(), agg);
+    tr.observe(sys.time(), agg, b);  // (bonded_pairs is sorted by (i, j))
     for (auto& r : tr.take_closed()) o.records.push_back(r);
     tr.take_restructurings();
     return agg;
   };
   Agglomerates agg = observe();
-  while (sys.steps() < steps || ((tr.open_episodes() + tr.open_quarantines()) > 0 && sys.steps() < max_steps)) {
+  while (sys.steps() < steps || (tr.open_episodes() > 0 && sys.steps() < max_steps)) {
     sys.run(s.K);
     agg = observe();
   }
-  o.multibody = tr.multibody_starts();
-  o.open = tr.open_episodes() + tr.open_quarantines();
+  o.multibody = tr.counts().multibody_collisions;
+  o.started = tr.counts().collisions_started;
+  o.open = tr.open_episodes();
   o.onsets = sys.contact_onsets();
   for (const auto& m : agg.members) o.final_sizes.push_back(static_cast<int>(m.size()));
   std::sort(o.final_sizes.rbegin(), o.final_sizes.rend());
@@ -146,7 +150,7 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
   t.add_column("size_i", "-");
   t.add_column("size_j", "-");
   t.add_column("fragments", "-");
-  t.add_column("multibody_starts", "-");
+  t.add_column("multibody_collisions", "-");
   t.add_column("final_partition", "-");
   auto join = [](const std::vector<int>& v) {
     std::string out;
@@ -154,10 +158,14 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
     return out.empty() ? std::string("-") : out;
   };
   auto log_row = [&](const std::string& name, double settle, const Outcomes& o) {
-    const auto& e = o.records.empty() ? EpisodeRecord{} : o.records[0];
-    t.add_text_row({name, std::to_string(settle), std::to_string(o.records.size()),
-                    o.records.empty() ? "-" : outcome_name(e.outcome), std::to_string(e.size_i), std::to_string(e.size_j),
-                    join(e.fragments), std::to_string(o.multibody), join(o.final_sizes)});
+    // one row per decided collision (scenario, tau_settle repeated)
+    if (o.records.empty())
+      t.add_text_row({name, std::to_string(settle), "0", "-", "-", "-", "-", std::to_string(o.multibody),
+                      join(o.final_sizes)});
+    for (const auto& e : o.records)
+      t.add_text_row({name, std::to_string(settle), std::to_string(o.records.size()), outcome_name(e.outcome),
+                      std::to_string(e.size_i), std::to_string(e.size_j), join(e.fragments),
+                      std::to_string(o.multibody), join(o.final_sizes)});
   };
 
   for (double settle : {kSettleContactTimes, 5.0, 20.0}) {
@@ -208,7 +216,8 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
                        one(o, Outcome::Agglomeration, 1, 3) && o.max_bonds_of_last >= 2 && o.final_sizes.size() == 1,
                        "new bonds inside one agglomerate start no episode"));
     }
-    // 6. Three singlets meeting at one point at once (120 degrees apart in the xy plane).
+    // 6. Three singlets meeting at one point at once (120 degrees apart in the xy plane): every
+    //    onset is a collision (flagged multibody), and at 4 v* each pair rebounds.
     {
       const double L = s.cfg.box_length_m, c = 0.5 * L;
       const double v = 4.0 * vstar;
@@ -221,10 +230,49 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
       }
       const auto o = run(s, ps, kStartGapDiameters * s.d / v + 40 * s.tc, settle);
       log_row("three singlets at once", settle, o);
-      bool counted = false;
-      for (const auto& e : o.records) counted = counted || e.outcome != Outcome::Interrupted;
-      r.add(check_true("three bodies at once: multibody start, no collision counted" + tag,
-                       o.multibody == 1 && !counted && o.open == 0, "docs/theory-events.md: quarantine"));
+      bool all_rebound = o.records.size() >= 2;
+      for (const auto& e : o.records)
+        all_rebound = all_rebound && e.outcome == Outcome::Rebound && e.multibody && e.size_i == 1 && e.size_j == 1;
+      r.add(check_true("three bodies at once: every onset one multibody (1,1) collision, all rebound" + tag,
+                       all_rebound && o.records.size() == o.started && o.open == 0 && o.final_sizes.size() == 3,
+                       "docs/theory-events.md: every onset is a collision (final state: three singlets)"));
+    }
+    // 7. A pair that sticks is hit across its axis by a third singlet 12 t_c after its contact:
+    //    after its contact (tau_decide = tau_settle / 2 <= 10 t_c), before it settled for tau_settle
+    //    = 20 t_c (the case the earlier definition discarded as "interrupted"). Both collisions are
+    //    counted: the first as the agglomeration it was, the second as the final state says.
+    //    8. The same with the third singlet arriving 3 t_c after the contact, during it: every onset
+    //    is still one collision with one outcome (checked), but the first is then judged on its own
+    //    bonds (flagged overlapped) and its outcome may include what the third body did (logged).
+    for (double arrive_tc : {12.0, 3.0}) {
+      const double L = s.cfg.box_length_m, c = 0.5 * L;
+      const double v = 0.5 * vstar, v3 = 0.1 * vstar;
+      const double gap = kStartGapDiameters * s.d;
+      const double t3 = gap / v + arrive_tc * s.tc;  // 0 and 1 touch at gap / v
+      std::vector<Particle> ps = {make(s, 0, {c - s.R - 0.5 * gap, c, c}, {0.5 * v, 0, 0}),
+                                  make(s, 1, {c + s.R + 0.5 * gap, c, c}, {-0.5 * v, 0, 0}),
+                                  // 2 drops onto 1 across the pair's axis and touches it at t3
+                                  make(s, 2, {c + s.R, c + 2 * s.R + v3 * t3, c}, {0, -v3, 0})};
+      const auto o = run(s, ps, t3 + 200 * s.tc, settle);
+      const std::string name = "stuck pair hit at " + std::to_string(static_cast<int>(arrive_tc)) + " t_c";
+      log_row(name, settle, o);
+      const EpisodeRecord* first = nullptr;
+      const EpisodeRecord* second = nullptr;
+      for (const auto& e : o.records) {
+        if (e.size_i == 1 && e.size_j == 1) first = &e;
+        if (e.size_i == 1 && e.size_j == 2) second = &e;
+      }
+      const bool counted = o.records.size() == 2 && first != nullptr && second != nullptr && o.open == 0;
+      if (arrive_tc > 10.0) {
+        const bool ok = counted && first->outcome == Outcome::Agglomeration &&
+                        (second->outcome == Outcome::Agglomeration) == (o.final_sizes.size() == 1);
+        r.add(check_true("stuck pair hit after its contact: (1,1) agglomeration, then a (1,2) collision matching "
+                         "the final state" + tag,
+                         ok, "no collision is discarded (issue 12)"));
+      } else {
+        r.add(check_true("stuck pair hit during its contact: both collisions counted, one outcome each" + tag,
+                         counted, "every onset is one collision (issue 12); the first is flagged overlapped"));
+      }
     }
   }
   t.stamp_provenance("cohbench verify --filter V-LE-010");
