@@ -82,6 +82,20 @@ class OptionParser {
 /// The scene for a command: --scene file (if any) over the embedded default, then --set.
 scene::Scene load_scene(const CommonFlags& flags, const std::string& default_scene);
 
+/// Checks the value of a numeric option that sets the scene key `key` against that key's declared
+/// range and unit (src/scene/keys_*.cpp), so that the CLI and the scene accept the same values; the
+/// message names the option: "--oscillations = -1: must be in [1, inf)". Throws InvalidParameter
+/// (exit 2). For a RealList key the range is that of every element.
+void require_key_range(std::string_view option, double value, std::string_view key);
+
+/// Parses an unsigned 64-bit integer option value (decimal digits only: boost's own conversion
+/// would wrap "-1" to 2^64 - 1); throws InvalidParameter naming the option, the value and the range.
+std::uint64_t parse_uint64_option(std::string_view option, const std::string& text);
+
+/// The pair options of the kinetic eval models, checked with the ranges of
+/// kinetic::relative_velocity_variance: --theta-i, --theta-j in [0, inf) m^2/s^2, --dof-i, --dof-j in (0, inf).
+void require_pair_theta_options(double theta_i, double theta_j, double dof_i, double dof_j);
+
 /// Prints one JSON object on stdout (indent 2).
 void print_json(const Json& j);
 /// Human output of a flat JSON object: "key = value" lines (nested values printed compactly).

@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,9 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "core/error.h"
+#include "core/validate.h"
+#include "scene/schema.h"
 
 namespace cohbench::cli {
 namespace {
@@ -46,12 +50,22 @@ OptionParser::OptionParser(std::string usage, std::string description, CommonFla
   auto add = common_.add_options();
   add("help,h", po::bool_switch(&flags_.help), "print this help and exit");
   if (common & kOptJson) add("json", po::bool_switch(&flags_.json), "print one machine-readable JSON object on stdout");
-  if (common & kOptOut) add("out", po::value<std::string>(&flags_.out)->value_name("DIR"), "directory for output files");
+  // An empty --out or --scene would read as "not given" (commands test .empty()): refused instead.
+  const auto non_empty = [](const char* option, const char* what) {
+    return [option, what](const std::string& v) { require(!v.empty(), option, "(empty)", what); };
+  };
+  if (common & kOptOut)
+    add("out", po::value<std::string>(&flags_.out)->value_name("DIR")->notifier(non_empty("--out", "must name a directory")),
+        "directory for output files");
   if (common & kOptSeed)
-    add("seed", po::value<std::uint64_t>(&flags_.seed)->value_name("S"), "random seed (64-bit unsigned integer)");
+    add("seed",
+        po::value<std::string>()->value_name("S")->notifier(
+            [&seed = flags_.seed](const std::string& text) { seed = parse_uint64_option("--seed", text); }),
+        "random seed (64-bit unsigned integer)");
   if (common & kOptQuick) add("quick", po::bool_switch(&flags_.quick), "reduced, fast variant (CI)");
   if (common & kOptScene) {
-    add("scene", po::value<std::string>(&flags_.scene_file)->value_name("FILE.toml"),
+    add("scene",
+        po::value<std::string>(&flags_.scene_file)->value_name("FILE.toml")->notifier(non_empty("--scene", "must name a TOML file")),
         "load a scene file (TOML) over the embedded defaults");
     add("set", po::value<std::vector<std::string>>(&flags_.sets)->composing()->value_name("KEY=VALUE"),
         "override one scene key (repeatable); `cohbench scene show NAME` lists the keys");
@@ -87,6 +101,29 @@ std::string OptionParser::help() const {
 
 scene::Scene load_scene(const CommonFlags& flags, const std::string& default_scene) {
   return scene::load_scene(default_scene, flags.scene_file, flags.sets);
+}
+
+void require_key_range(std::string_view option, double value, std::string_view key) {
+  const scene::KeySpec* spec = scene::Schema::instance().find(key);
+  if (spec == nullptr) throw std::logic_error("require_key_range: no scene key " + std::string(key));
+  require_in_range(option, value, spec->range, spec->unit == "-" ? "" : spec->unit);
+}
+
+std::uint64_t parse_uint64_option(std::string_view option, const std::string& text) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  // from_chars takes no sign, no blanks and no "0x": exactly the decimal digits of a value in range.
+  if (text.empty() || ec != std::errc() || ptr != end)
+    require(false, option, text.empty() ? "(empty)" : text, "must be an integer in [0, 18446744073709551615]");
+  return v;
+}
+
+void require_pair_theta_options(double theta_i, double theta_j, double dof_i, double dof_j) {
+  require_in_range("--theta-i", theta_i, Range::non_negative(), "m^2/s^2");
+  require_in_range("--theta-j", theta_j, Range::non_negative(), "m^2/s^2");
+  require_in_range("--dof-i", dof_i, Range::positive());
+  require_in_range("--dof-j", dof_j, Range::positive());
 }
 
 void print_json(const Json& j) { std::cout << j.dump(2) << std::endl; }
