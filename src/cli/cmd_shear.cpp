@@ -34,6 +34,11 @@ void parse_protocol(const std::string& text, std::vector<double>& rates, std::ve
     }
   }
   if (rates.empty()) throw UsageError("--protocol: at least one RATE:SECONDS step");
+  for (std::size_t k = 0; k < rates.size(); ++k) {  // the element ranges of shear.rates / shear.durations
+    const std::string step = "--protocol step " + std::to_string(k + 1);
+    require_key_range(step + " RATE", rates[k], "shear.rates");
+    require_key_range(step + " SECONDS", durations[k], "shear.durations");
+  }
 }
 
 bool user_set(const CommonFlags& f, const std::string& key) {
@@ -58,12 +63,13 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       "last shear interval (of the run for a constant --rate), stderr from block averages.\n"
       "--quick: 64 particles, one oscillation of 2 x 2 ms (seconds of CPU).",
       f, kOptAll);
+  // No sentinel defaults: whether an option was given is vm.count(name), and every given value is
+  // range-checked (the scene key's range where it sets one) before anything runs or is written.
   int replicate = 0;
-  long long oscillations = -1;
-  double rate = -1, duration = -1, snapshots = -1;
+  long long oscillations = 0, stop_after = 0;
+  double rate = 0, duration = 0, snapshots = 0;
   std::string protocol, cohesion, resume;
   int threads = 0;
-  long long stop_after = -1;
   p.options().add_options()("replicate", po::value<int>(&replicate)->value_name("K"),
                             "replicate index (the engine seed is derived from --seed and K)")(
       "oscillations", po::value<long long>(&oscillations)->value_name("N"), "oscillations (shear.oscillations)")(
@@ -80,20 +86,40 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       "testing: stop (as if killed) after the first checkpoint at or after STEPS steps");
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
-  if (threads < 0) throw InvalidParameter("--threads = " + std::to_string(threads) + ": must be >= 0");
+  const auto given = [&](const char* name) { return vm.count(name) > 0; };
+  if (given("replicate")) require_in_range("--replicate", replicate, Range::at_least(0));
+  if (given("oscillations")) require_key_range("--oscillations", static_cast<double>(oscillations), "shear.oscillations");
+  if (given("rate")) require_key_range("--rate", rate, "shear.rates");
+  if (given("duration")) require_key_range("--duration", duration, "shear.durations");
+  if (given("snapshots")) require_key_range("--snapshots", snapshots, "shear.snapshot_interval");
+  if (given("threads")) require_in_range("--threads", threads, Range::at_least(0));
+  if (given("stop-after-steps")) require_in_range("--stop-after-steps", static_cast<double>(stop_after), Range::at_least(0));
+  if (given("cohesion") && cohesion != "on" && cohesion != "off")
+    throw InvalidParameter("--cohesion = " + cohesion + ": must be on or off");
+  if (given("resume")) {
+    require(!resume.empty(), "--resume", "(empty)", "must name the run directory");
+    // A resumed run continues with the scene, seed and replicate saved in its checkpoint: an option
+    // that would change them is refused instead of being silently ignored.
+    for (const char* o : {"replicate", "oscillations", "rate", "duration", "protocol", "cohesion", "snapshots",
+                          "seed", "scene", "set"})
+      if (given(o))
+        throw UsageError(std::string("--resume DIR continues the saved run with its own scene, seed and replicate; "
+                                     "do not give --") + o);
+    if (f.quick) throw UsageError("--resume DIR continues the saved run with its own scene; do not give --quick");
+  }
 
   dem::ShearRunOptions opt;
   opt.threads = threads;
-  opt.stop_after_steps = stop_after;
+  opt.stop_after_steps = given("stop-after-steps") ? stop_after : -1;
   TtyProgress progress(progress_wanted(f));
   dem::ShearRunResult r;
-  if (!resume.empty()) {
+  if (given("resume")) {
     if (!f.out.empty() && f.out != resume) throw UsageError("--resume DIR writes into DIR; do not give a different --out");
     r = dem::resume_shear(resume, opt, progress.enabled() ? &progress : nullptr);
   } else {
     if (f.out.empty()) throw UsageError("shear needs --out DIR (or --resume DIR)");
-    if ((rate >= 0) != (duration >= 0)) throw UsageError("--rate and --duration go together");
-    if (rate >= 0 && !protocol.empty()) throw UsageError("give either --rate/--duration or --protocol, not both");
+    if (given("rate") != given("duration")) throw UsageError("--rate and --duration go together");
+    if (given("rate") && given("protocol")) throw UsageError("give either --rate/--duration or --protocol, not both");
     scene::Scene sc = load_scene(f, scene::kShearScene);
     if (f.quick) {  // reduced scene: seconds of CPU (user --set wins)
       auto quick = [&](const std::string& key, const scene::Value& v) {
@@ -105,24 +131,20 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       quick("shear.output_interval", 1e-4);
       quick("shear.checkpoint_interval", 1e-3);
     }
-    if (rate >= 0) {
+    if (given("rate")) {
       sc.set("shear.rates", std::vector<double>{rate}, "--rate");
       sc.set("shear.durations", std::vector<double>{duration}, "--duration");
       sc.set("shear.oscillations", std::int64_t{1}, "--rate/--duration");
     }
-    if (!protocol.empty()) {
+    if (given("protocol")) {
       std::vector<double> rates, durs;
       parse_protocol(protocol, rates, durs);
       sc.set("shear.rates", rates, "--protocol");
       sc.set("shear.durations", durs, "--protocol");
     }
-    if (oscillations >= 0) sc.set("shear.oscillations", static_cast<std::int64_t>(oscillations), "--oscillations");
-    if (!cohesion.empty()) {
-      if (cohesion != "on" && cohesion != "off")
-        throw InvalidParameter("--cohesion = " + cohesion + ": must be on or off");
-      sc.set("cohesion.enabled", cohesion == "on", "--cohesion");
-    }
-    if (snapshots >= 0) sc.set("shear.snapshot_interval", snapshots, "--snapshots");
+    if (given("oscillations")) sc.set("shear.oscillations", static_cast<std::int64_t>(oscillations), "--oscillations");
+    if (given("cohesion")) sc.set("cohesion.enabled", cohesion == "on", "--cohesion");
+    if (given("snapshots")) sc.set("shear.snapshot_interval", snapshots, "--snapshots");
     sc.validate();
     opt.out_dir = f.out;
     opt.seed = f.seed;

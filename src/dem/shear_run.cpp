@@ -405,8 +405,8 @@ class ShearRun {
 ShearRunResult run_shear(const scene::Scene& scene, const ShearRunOptions& opt, ProgressSink* progress) {
   require(!opt.out_dir.empty(), "--out", "(empty)", "a run directory is required");
   require_in_range("--replicate", opt.replicate, Range::at_least(0));
+  ShearRun run(scene, opt, std::nullopt);  // the plan's checks throw before the directory exists
   std::filesystem::create_directories(opt.out_dir);
-  ShearRun run(scene, opt, std::nullopt);
   return run.run(progress);
 }
 
