@@ -92,6 +92,7 @@ COHBENCH_COMMAND(collide, "collide", "head-on binary collision: restitution, con
     throw InvalidParameter("--cohesion = " + cohesion_on + ": must be on or off");
   require_in_range("--v", v, Range::positive(), "m/s");
   require_in_range("--steps-per-tc", steps, Range::at_least(4), "-");
+  require_in_range("--rel-tol", rel_tol, Range::closed(1e-14, 1e-2), "-");  // contact::validate's rel_tol range
   require_in_range("--vcrit-tol", vcrit_tol, Range::closed(1e-12, 0.1), "-");
   if (f.quick && !vm.count("points")) points = 12;
   require_in_range("--points", points, Range::closed(2, 10000), "-");
