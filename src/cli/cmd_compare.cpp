@@ -25,7 +25,7 @@ COHBENCH_COMMAND(compare, "compare", "check a CSV against a reference-data file,
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (files.size() != 2) throw UsageError("compare needs two files: CANDIDATE REFERENCE");
-  if (worst_n < 0) throw InvalidParameter("--worst = " + std::to_string(worst_n) + ": must be >= 0");
+  require_in_range("--worst", worst_n, Range::at_least(0));
   const Table cand = Table::read(files[0]);
   const Table ref = Table::read(files[1]);
   const CompareResult r = compare_tables(cand, ref);
