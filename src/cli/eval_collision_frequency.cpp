@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "core/validate.h"
 #include "kinetic/collision_frequency.h"
 
 namespace cohbench::cli {
@@ -29,6 +30,11 @@ COHBENCH_EVAL_MODEL(collision_frequency, "collision-frequency", "collision frequ
   if (!p.parse(args, vm)) return kExitOk;
   for (const char* k : {"n-i", "n-j", "d-ij", "g0", "theta-i", "theta-j"})
     if (!vm.count(k)) throw UsageError(std::string("eval collision-frequency needs --") + k);
+  require_in_range("--n-i", ni, Range::non_negative(), "1/m^3");
+  require_in_range("--n-j", nj, Range::non_negative(), "1/m^3");
+  require_in_range("--d-ij", d, Range::non_negative(), "m");
+  require_in_range("--g0", g0, Range::positive());
+  require_pair_theta_options(ti, tj, dof_i, dof_j);
   const double s2 = kinetic::relative_velocity_variance(ti, dof_i, tj, dof_j);
   Json j{{"omega", kinetic::collision_frequency(ni, nj, d, g0, s2, like)},
          {"sigma2", s2},

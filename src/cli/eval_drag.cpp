@@ -30,6 +30,14 @@ COHBENCH_EVAL_MODEL(drag, "drag", "BSO/Hill-Koch-Ladd drag F(phi, Re), K_g,i (Ap
   if (vm.count("re") && from_slip) throw UsageError("eval drag: give either --re or --eps-i/--d/--slip, not both");
   if (!vm.count("re") && !(vm.count("eps-i") && vm.count("d") && vm.count("slip")))
     throw UsageError("eval drag needs --re, or all of --eps-i, --d and --slip");
+  // The ranges of kinetic::bso_drag / bso_reynolds / bso_volumetric_coefficient, named by option.
+  require_in_range("--phi", phi, Range::closed_open(0.0, 1.0));
+  if (vm.count("re")) require_in_range("--re", re, Range::non_negative());
+  if (from_slip) {
+    require_in_range("--eps-i", eps_i, Range::closed(0.0, phi));
+    require_in_range("--d", d, Range::positive(), "m");
+    require_in_range("--slip", slip, Range{}, "m/s");  // any finite slip (its magnitude enters Re)
+  }
   Json j;
   double rho_g = NAN, mu_g = NAN;
   if (from_slip) {

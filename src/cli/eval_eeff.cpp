@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "core/validate.h"
 #include "kinetic/collision_frequency.h"
 #include "kinetic/effective_restitution.h"
 
@@ -27,6 +28,10 @@ COHBENCH_EVAL_MODEL(eeff, "eeff", "mean effective restitution <e_eff> (Eqs. 22-2
   if (!p.parse(args, vm)) return kExitOk;
   if (!vm.count("v-crit") || !vm.count("theta-i") || !vm.count("theta-j") || !vm.count("e-int"))
     throw UsageError("eval eeff needs --v-crit, --theta-i, --theta-j and --e-int");
+  require_in_range("--v-crit", v, Range::non_negative(), "m/s");
+  require_pair_theta_options(ti, tj, dof_i, dof_j);
+  require_in_range("--e-int", e, Range::closed(0.0, 1.0));
+  if (vm.count("v-crit-11")) require_in_range("--v-crit-11", v11, Range::non_negative(), "m/s");
   const scene::Scene sc = load_scene(f, scene::kRiserScene);
   const auto reading = kinetic::parse_eeff_lower_limit(sc.choice("closures.eeff_lower_limit"));
   double lower = v;

@@ -25,6 +25,7 @@ COHBENCH_EVAL_MODEL(hertz, "hertz", "Hertz normal contact force with delta^1/4 d
   if (!vm.count("overlap")) throw UsageError("eval hertz needs --overlap M");
   require(std::isfinite(overlap), "--overlap", format_number(overlap), "must be finite [m]");
   require(std::isfinite(rate), "--rate", format_number(rate), "must be finite [m/s]");
+  if (vm.count("impact-speed")) require_in_range("--impact-speed", v, Range::positive(), "m/s");
   const scene::Scene sc = load_scene(f, scene::kShearScene);
   const contact::ContactParams cp = contact::contact_params(sc);
   const contact::HertzPair hp = contact::primary_pair(cp);
@@ -42,7 +43,6 @@ COHBENCH_EVAL_MODEL(hertz, "hertz", "Hertz normal contact force with delta^1/4 d
   j["damping_force"] = contact::damping_force_name(hp.mode);
   j["restitution_input"] = cp.restitution;
   if (vm.count("impact-speed")) {
-    require_in_range("--impact-speed", v, Range::positive(), "m/s");
     j["contact_time_s"] = contact::hertz_contact_time(hp, v);
     j["max_overlap_m"] = contact::hertz_max_overlap(hp, v);
     j["contact_time_prefactor"] = contact::hertz_contact_time_prefactor();

@@ -4,13 +4,17 @@
 
 #include "cli/command.h"
 #include "core/constants.h"
+#include "core/validate.h"
 #include "kinetic/closure_options.h"
 #include "kinetic/iddir_arastoopour.h"
 
 namespace cohbench::cli {
 
 namespace {
-std::vector<double> parse_list(const std::string& text, const std::string& option) {
+/// A comma-separated list of numbers, each in `range` (the ranges that kinetic::validate(IaSpecies)
+/// puts on d, m, n and T), named by its option in the message.
+std::vector<double> parse_list(const std::string& text, const std::string& option, const Range& range,
+                               std::string_view unit) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -24,6 +28,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
     }
   }
   if (v.empty()) throw UsageError("--" + option + " is empty");
+  for (double x : v) require_in_range("--" + option, x, range, unit);
   return v;
 }
 Json matrix(const std::vector<std::vector<double>>& m) {
@@ -54,7 +59,11 @@ COHBENCH_EVAL_MODEL(ia, "ia", "Iddir-Arastoopour homogeneous closures g0, F_D co
   if (!p.parse(args, vm)) return kExitOk;
   for (const char* k : {"d", "rho", "eps", "T", "e-int"})
     if (!vm.count(k)) throw UsageError(std::string("eval ia needs --") + k);
-  const auto d = parse_list(ds, "d"), rho = parse_list(rhos, "rho"), eps = parse_list(epss, "eps"), T = parse_list(ts, "T");
+  const auto d = parse_list(ds, "d", Range::positive(), "m");
+  const auto rho = parse_list(rhos, "rho", Range::positive(), "kg/m^3");
+  const auto eps = parse_list(epss, "eps", Range::closed_open(0.0, 1.0), "");
+  const auto T = parse_list(ts, "T", Range::positive(), "J");
+  require_in_range("--e-int", e, Range::closed(0.0, 1.0));
   const std::size_t S = d.size();
   if (rho.size() != S || eps.size() != S || T.size() != S)
     throw UsageError("eval ia: --d, --rho, --eps and --T must list the same number of sizes");

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "cli/command.h"
+#include "core/validate.h"
 #include "kinetic/collision_frequency.h"
 #include "kinetic/success_factors.h"
 
@@ -24,6 +25,8 @@ COHBENCH_EVAL_MODEL(success, "success", "success factors psi_a, psi_b of Eqs. 18
   if (!p.parse(args, vm)) return kExitOk;
   if (!vm.count("v-crit") || !vm.count("theta-i") || !vm.count("theta-j"))
     throw UsageError("eval success needs --v-crit, --theta-i and --theta-j");
+  require_in_range("--v-crit", v, Range::non_negative(), "m/s");
+  require_pair_theta_options(ti, tj, dof_i, dof_j);
   const double s2 = kinetic::relative_velocity_variance(ti, dof_i, tj, dof_j);
   Json j{{"sigma2", s2},
          {"psi_a", kinetic::psi_agglomeration(v, s2)},
