@@ -26,6 +26,18 @@ expect_grep() {
     echo "FAIL: $3: '$2' not found in $(basename "$1")"; head -5 "$1" | sed 's/^/  /'; fails=$((fails + 1))
   fi
 }
+# expect_fgrep FILE TEXT DESCRIPTION : like expect_grep, TEXT a fixed string (brackets, dots literal)
+expect_fgrep() {
+  checks=$((checks + 1))
+  if ! grep -q -F -- "$2" "$1"; then
+    echo "FAIL: $3: '$2' not found in $(basename "$1")"; head -5 "$1" | sed 's/^/  /'; fails=$((fails + 1))
+  fi
+}
+# expect_absent PATH DESCRIPTION : PATH does not exist (a refused run wrote nothing)
+expect_absent() {
+  checks=$((checks + 1))
+  if [ -e "$1" ]; then echo "FAIL: $2: $1 exists"; fails=$((fails + 1)); rm -rf "$1"; fi
+}
 # expect_json_keys FILE KEY... : the file is one JSON object holding every KEY (top level)
 expect_json_keys() {
   local f=$1; shift
