@@ -11,8 +11,9 @@
 namespace cohbench::cli {
 
 namespace {
-/// A comma-separated list of numbers, each in `range` (the ranges that kinetic::validate(IaSpecies)
-/// puts on d, m, n and T), named by its option in the message.
+/// A comma-separated list of numbers, each in `range`, named by its option in the message. The
+/// ranges are those kinetic::validate(IaSpecies) puts on d, m, n and T; --eps is also kept below 1
+/// (a volume fraction).
 std::vector<double> parse_list(const std::string& text, const std::string& option, const Range& range,
                                std::string_view unit) {
   std::vector<double> v;
