@@ -30,6 +30,9 @@ bad "shear --replicate -1" "--replicate = -1: must be in [0, inf)" -- shear_q --
 bad "shear --seed -1" "--seed = -1: must be an integer in [0, 18446744073709551615]" -- shear_q --seed -1
 bad "shear --seed 1.5" "--seed = 1.5: must be an integer" -- shear_q --seed 1.5
 bad "shear --seed 2^64" "--seed = 18446744073709551616: must be an integer" -- shear_q --seed 18446744073709551616
+# ... while the largest seed still runs and is recorded as given
+expect_rc 0 "shear --seed 2^64-1 accepted" -- "$CLI" shear --quick --out "$TMP/maxseed" --seed 18446744073709551615
+expect_fgrep "$TMP/maxseed/stats.json" '"seed": 18446744073709551615' "the largest seed reaches stats.json"
 bad "shear --threads -1" "--threads = -1: must be in [0, inf)" -- shear_q --threads -1
 bad "shear --stop-after-steps -1" "--stop-after-steps = -1: must be in [0, inf)" -- shear_q --stop-after-steps -1
 bad "shear --protocol negative rate" "--protocol step 2 RATE = -200: must be in [0, inf) 1/s" -- shear_q --protocol 75:1,-200:1
