@@ -156,6 +156,31 @@ foreach(script ${CLI_TEST_SCRIPTS})
   set_tests_properties(cli_${name} PROPERTIES LABELS cli)
 endforeach()
 
+# Reference-data files (label "reference"): every generator is a CTest test that regenerates its
+# file into the build tree and compares it with the committed reference-data/<name>.csv
+# (tests/reference/regenerate_compare.sh). Generators are found by their registration line
+# (COHBENCH_REFERENCE(sym, "name", ...) with the name on the macro's first line); long ones
+# (COHBENCH_REFERENCE_LONG) also get the label "long" and run with --all.
+file(GLOB_RECURSE REF_GEN_SOURCES CONFIGURE_DEPENDS verification/*.cpp)
+foreach(src ${REF_GEN_SOURCES})
+  file(STRINGS ${src} ref_lines REGEX "^COHBENCH_REFERENCE(_LONG)?\\([A-Za-z0-9_]+, *\"[^\"]+\"")
+  foreach(line ${ref_lines})
+    string(REGEX MATCH "^COHBENCH_REFERENCE(_LONG)?\\([A-Za-z0-9_]+, *\"([^\"]+)\"" _ "${line}")
+    set(ref_name "${CMAKE_MATCH_2}")
+    if(CMAKE_MATCH_1)
+      set(ref_labels "reference;long")
+      set(ref_all --all)
+    else()
+      set(ref_labels reference)
+      set(ref_all "")
+    endif()
+    add_test(NAME reference_${ref_name}
+             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/reference/regenerate_compare.sh $<TARGET_FILE:cohbench_cli>
+                     ${CMAKE_SOURCE_DIR} ${ref_name} ${CMAKE_BINARY_DIR}/ctest-reference ${ref_all})
+    set_tests_properties(reference_${ref_name} PROPERTIES LABELS "${ref_labels}")
+  endforeach()
+endforeach()
+
 # ---- benchmarks -----------------------------------------------------------
 if(COHBENCH_BENCHMARKS)
   find_package(benchmark QUIET)
