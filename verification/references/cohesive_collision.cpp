@@ -22,7 +22,6 @@
 //
 // Regenerate: cohbench reference regenerate --only '^cohesive-(collision-restitution|critical-velocity)$'
 #include <cmath>
-#include <iterator>
 #include <memory>
 #include <string>
 
@@ -76,37 +75,45 @@ struct Setup {
 }  // namespace
 
 COHBENCH_REFERENCE(cohesive_collision_restitution, "cohesive-collision-restitution",
-                   "singlet-singlet head-on collision with capillary cohesion: e_eff(v) from just above v_crit to "
-                   "100 v_crit, with the square-well closure Eq. 23 for comparison") {
+                   "head-on collisions with capillary cohesion (singlet-singlet, singlet-doublet, doublet-doublet, "
+                   "singlet-5): e_eff(v) from 0.5 to 100 v_crit, with the square-well closure Eq. 23 for comparison") {
   const Setup su;
-  contact::CollisionSetup s = su.collision(1, 1);
-  const double vc = contact::find_critical_velocity(s, kBisectRelTol).critical_velocity;
-  contact::CollisionSetup s0 = s;
-  s0.cohesion = nullptr;
-  const double e0 = contact::simulate_collision(s0).restitution;
-  const double dw = contact::square_well_depth(s.pair.m_eff, vc, su.cp.restitution);
   Table t;
   t.set_meta("description",
-             "effective restitution (outgoing/incoming relative speed; 0 = stuck) of two Table 1 primaries with Hertz + "
-             "damping (Table 2, corrected) and the capillary bridge (Eqs. 2-7) at impact speed v; v_crit from the same "
-             "simulation (bisected), e0 without cohesion, e_eq23 the square-well closure (Eqs. 23, 25) at that v_crit");
+             "effective restitution (outgoing/incoming relative speed; 0 = stuck) of a head-on collision between "
+             "equivalent spheres of sizes i and j (R_k = R_1 k^(1/3), m_k = k m_1) with Hertz + damping (Table 2, "
+             "corrected) and one capillary bridge (Eqs. 2-7) at impact speed v; v_crit of the pair from the same "
+             "simulation (bisected to " + format_number(kBisectRelTol) + "), e0 the pair's restitution without cohesion, "
+             "e_eq23 the square-well closure (Eqs. 23, 25) at that v_crit");
   t.set_meta("inputs", su.text());
-  t.set_meta("v_crit_m_s", format_number(vc));
-  t.set_meta("e0_no_cohesion", format_number(e0));
+  t.add_column("i", "-");
+  t.add_column("j", "-");
   t.add_column("v_over_v_crit", "-");
-  t.add_column("v_m_s", "m/s", 1e-9, 0.0);
+  t.add_column("v_m_s", "m/s");  // an input: run at this speed
+  t.add_column("v_crit_m_s", "m/s", kVcritRelTol, 0.0);
   t.add_column("e_eff", "-", kEeffRelTol, kEeffAbsTol);
   t.add_column("stuck", "-");
+  t.add_column("e0", "-", kEeffRelTol, 0.0);
   t.add_column("e_eq23", "-", kEeffRelTol, kEeffAbsTol);
   const double ratios[] = {0.5, 0.9, 0.99, 1.001, 1.003, 1.01, 1.03, 1.1, 1.3, 1.6, 2.0, 3.0, 5.0, 10.0, 30.0, 100.0};
-  const int n = static_cast<int>(std::size(ratios));
-  for (int k = 0; k < n; ++k) {
-    s.impact_speed = ratios[k] * vc;
-    const auto res = contact::simulate_collision(s);
-    const double e23 = contact::square_well_restitution(s.impact_speed, s.pair.m_eff, dw, vc, su.cp.restitution);
-    t.add_text_row({format_number(ratios[k]), format_number(s.impact_speed), format_number(res.restitution),
-                    res.stuck ? "1" : "0", format_number(e23)});
-    report_progress(progress, static_cast<double>(k + 1) / n, "cohesive e_eff(v)");
+  const int pairs[][2] = {{1, 1}, {1, 2}, {2, 2}, {1, 5}};
+  int done = 0;
+  for (const auto& ij : pairs) {
+    contact::CollisionSetup s = su.collision(ij[0], ij[1]);
+    const double vc = contact::find_critical_velocity(s, kBisectRelTol).critical_velocity;
+    contact::CollisionSetup s0 = s;
+    s0.cohesion = nullptr;
+    const double e0 = contact::simulate_collision(s0).restitution;
+    const double dw = contact::square_well_depth(s.pair.m_eff, vc, su.cp.restitution);
+    for (double ratio : ratios) {
+      s.impact_speed = ratio * vc;
+      const auto res = contact::simulate_collision(s);
+      const double e23 = contact::square_well_restitution(s.impact_speed, s.pair.m_eff, dw, vc, su.cp.restitution);
+      t.add_text_row({std::to_string(ij[0]), std::to_string(ij[1]), format_number(ratio), format_number(s.impact_speed),
+                      format_number(vc), format_number(res.restitution), res.stuck ? "1" : "0", format_number(e0),
+                      format_number(e23)});
+    }
+    report_progress(progress, ++done / 4.0, "cohesive e_eff(v)");
   }
   return t;
 }
