@@ -3,12 +3,14 @@
 // reading R_o = r_s) — the same CapillaryBridge the DEM's force table, V-COH-001 and
 // `cohbench eval capillary` are built from.
 //
-// Tolerances (round-off of a closed-form model solved by root finding, docs/check-your-implementation.md):
-//   beta is found by GSL Brent to 1e-15 relative; near rupture the geometry's sensitivity to D
-//   grows as (1 - D/D_r)^(-1/2) (<= 1e4 at the closest grid point, 1e-8 below D_r), so a correct
-//   independent solver agrees to ~1e-11; rel_tol 1e-9 leaves a factor 100 for other root finders
-//   and orderings of the same algebra, and still catches any misread equation (those change F by
-//   percents). W is a GSL QAG integral to 1e-10 relative: rel_tol 1e-8.
+// Tolerances (a closed-form model solved by root finding, docs/check-your-implementation.md):
+//   beta is found by GSL Brent to 1e-15 relative, but near rupture D(beta) is flat, so the
+//   geometry's sensitivity to rounding in D grows as (1 - D/D_r)^(-1/2). Measured with the
+//   independent stdlib-Python model docs/examples/capillary_bridge.py (golden section for D_r,
+//   bisection for beta, a cancellation-free quadratic): agreement to < 1e-11 up to
+//   1 - D/D_r = 1e-5, 9e-11 at 1e-6, 4e-10 at 1e-7 and 9e-10 at 1e-8 (the closest row). rel_tol
+//   1e-8 is 10x that, and still catches any misread equation (those change F by percents). W is
+//   a GSL QAG integral to 1e-10 relative: rel_tol 1e-8.
 //
 // Regenerate: cohbench reference regenerate --only '^capillary-(bridge-force|rupture-energy)$'
 #include <cmath>
@@ -23,7 +25,7 @@
 using namespace cohbench;
 
 namespace {
-constexpr double kGeomRelTol = 1e-9;   // see the file comment
+constexpr double kGeomRelTol = 1e-8;   // see the file comment
 constexpr double kEnergyRelTol = 1e-8; // QAG to 1e-10, factor 100
 
 cohesion::CapillaryParams table1_params() {
