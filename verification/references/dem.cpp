@@ -124,7 +124,9 @@ COHBENCH_REFERENCE(dem_lees_edwards_forces, "dem-lees-edwards-forces",
              "-delta: Hertz (4/3) E_eff sqrt(R_eff) delta^1.5 + eta(delta) v_n with eta = c delta^(1/4) (Kellogg2023 "
              "Table 2 corrected, e_int = " + format_number(cfg.restitution) + ", " +
                  contact::damping_force_name(cfg.damping_force) +
-                 ": max(0, F_n)), v_n = -(v_i - v_j + image velocity) . n_ij > 0 on approach; capillary bridge "
+                 ": max(0, F_n)), v_n = -(v_i - v_j - s gamma_dot L x_hat) . n_ij > 0 on approach, where s = +1 when the "
+                 "interacting image of j is the one above (y_j + L, x_j + offset: r_ij first brought to |dy| <= L/2 "
+                 "with that x shift, then x and z to the nearest image), -1 below, 0 inside the box; capillary bridge "
                  "(Eqs. 2-7, exact, Table 1 at RH " + format_number(sc.real("cohesion.relative_humidity")) +
                  ") attracting with F(D) for D <= D_r (F(D_min) below D_min, Eq. 3), added to the contact force; no "
                  "tangential force, gravity or gas");
