@@ -1,6 +1,8 @@
-# docs/check-your-implementation.md: the independent example (docs/examples/drag_bso.py, the App. A
-# drag law with the ERRATA) passes `cohbench compare` against reference-data/drag-bso.csv, and its
-# deliberately wrong variant (the printed F1 = sqrt(phi/2)/40) fails with the column and row named.
+# docs/check-your-implementation.md: the independent examples under docs/examples/ pass `cohbench
+# compare`, and deliberately wrong variants fail with the column and row named: the drag law
+# (drag_bso.py, App. A with the ERRATA) against reference-data/drag-bso.csv, its printed-F1 variant
+# (F1 = sqrt(phi/2)/40); the capillary bridge; a Lees-Edwards pair loop and the same loop without
+# the image velocity in the damping.
 . "$(dirname "$0")/lib.sh"
 REF="$SRC/reference-data/drag-bso.csv"
 python3 "$SRC/docs/examples/drag_bso.py" >"$TMP/mine.csv" || { echo "FAIL: example did not run"; exit 1; }
@@ -25,4 +27,19 @@ bad = [e for e in d["excesses"] if e["column"] == "F1" and not 46 <= e["row"] <=
 assert not bad, bad
 PY
 then echo "FAIL: --json excesses do not name F1 rows as expected"; fails=$((fails + 1)); fi
+# Two more independent examples: the capillary bridge (Eqs. 2-7) on the reference D grid, and a
+# brute-force Lees-Edwards pair loop (Table 2 + the bridge) on the reference configuration.
+python3 "$SRC/docs/examples/capillary_bridge.py" "$SRC/reference-data/capillary-bridge-force.csv" >"$TMP/cap.csv" ||
+  { echo "FAIL: capillary example did not run"; fails=$((fails + 1)); }
+expect_rc 0 "the independent capillary example passes compare" -- "$CLI" compare "$TMP/cap.csv" "$SRC/reference-data/capillary-bridge-force.csv"
+python3 "$SRC/docs/examples/dem_pair_loop.py" "$SRC/reference-data/dem-lees-edwards-forces.csv" >"$TMP/forces.csv" ||
+  { echo "FAIL: pair-loop example did not run"; fails=$((fails + 1)); }
+expect_rc 0 "the independent pair loop passes compare" -- "$CLI" compare "$TMP/forces.csv" "$SRC/reference-data/dem-lees-edwards-forces.csv"
+# ... and a pair loop that forgets the Lees-Edwards image velocity in the damping is caught
+sed 's/ - s \* rate \* box) \* nx/) * nx/' "$SRC/docs/examples/dem_pair_loop.py" >"$TMP/dem_pair_loop_no_image_velocity.py"
+cp "$SRC/docs/examples/capillary_bridge.py" "$TMP/"
+grep -q ' - s \* rate \* box' "$TMP/dem_pair_loop_no_image_velocity.py" && { echo "FAIL: sed did not remove the image velocity"; fails=$((fails + 1)); }
+python3 "$TMP/dem_pair_loop_no_image_velocity.py" "$SRC/reference-data/dem-lees-edwards-forces.csv" >"$TMP/forces_wrong.csv"
+expect_rc 1 "the pair loop without the LE image velocity fails compare" -- "$CLI" compare "$TMP/forces_wrong.csv" "$SRC/reference-data/dem-lees-edwards-forces.csv"
+expect_grep "$TMP/out" "^  row [0-9][0-9]* column f[xyz]_N: candidate" "an excess names its row and a force column"
 finish
