@@ -1,8 +1,12 @@
 // Unit tests of src/continuum: population balance, inputs table, riser right-hand side.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "continuum/inputs_table.h"
 #include "continuum/population_balance.h"
@@ -141,4 +145,175 @@ TEST(ContinuumRiser, GalileanShiftAndFluxes) {
   EXPECT_NEAR(r.phi(0), 1.0, 1e-14);
   EXPECT_NEAR(r.entrainment(0), p.rho_s * p.eps_s * r.u(0), 1e-12);
   EXPECT_LT(r.steady_residual, p.steady_tol);
+}
+
+// ---- Direct steady solve (issue 14 item 4) ----------------------------------------------------
+
+namespace {
+const std::vector<double> kRiserSweep = {0.0075, 0.01, 0.0125, 0.015, 0.0175, 0.02};
+
+/// Every shipped continuum-inputs table in reference-data/ (the hand-made fixture and the
+/// DEM ensemble's table).
+std::vector<std::string> shipped_inputs_tables() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(COHBENCH_SOURCE_DIR) + "/reference-data")) {
+    const std::string name = e.path().filename().string();
+    if (name.size() > 4 && name.ends_with("continuum-inputs.csv")) out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(ContinuumRiserSteady, AgreesWithTheTransientOnTheSweepForEveryShippedTable) {
+  // The transient stops at residual R_t < steady_tol = 1e-6; the direct root is converged to
+  // 1e-10. Same root: the measured |dphi_i|/phi_i must equal the linearised prediction
+  // J^-1 G(x_transient) within the cross-check's bound (2 x prediction + 1e-9), and be at most
+  // 10 R_t. The factor: the transient's end state lies ||J^-1|| R_t from the root; measured
+  // max_i |dphi_i|/phi_i / R_t is 0.03-0.11 with the sample table and 0.8-4.8 with the
+  // full-ensemble table (slowest decay rate 2.9 1/s at eps_s = 0.0075), docs/theory-riser.md
+  // "Direct steady solve".
+  const auto tables = shipped_inputs_tables();
+  ASSERT_GE(tables.size(), 2u);
+  for (const auto& table : tables) {
+    const ContinuumInputs in = read_continuum_inputs(table, 5);
+    for (double eps : kRiserSweep) {
+      RiserParams p;
+      p.eps_s = eps;
+      const RiserRhs rhs(p, in);
+      SteadyOptions o;
+      o.solver = SteadySolver::Steady;
+      o.cross_check = true;
+      const RiserResult r = solve_steady(rhs, o);
+      SCOPED_TRACE(table + " eps_s = " + std::to_string(eps));
+      EXPECT_EQ(r.solver_used, "steady");
+      EXPECT_LT(r.steady_residual, o.residual_tol);
+      EXPECT_LT(r.mass_conservation_error, 1e-13);
+      EXPECT_LT(r.max_growth_rate, 0.0);
+      EXPECT_TRUE(r.cross_check_same_root);
+      EXPECT_LE(r.cross_check_max_rel_diff_phi, 2.0 * r.cross_check_predicted_rel_diff_phi + 1e-9);
+      EXPECT_LE(r.cross_check_max_rel_diff_phi, 10.0 * r.transient_residual);
+      EXPECT_LE(r.cross_check_rel_diff_total_entrainment, 10.0 * r.transient_residual);
+      EXPECT_TRUE(std::isnan(r.time_to_steady));
+      EXPECT_DOUBLE_EQ(r.u_gas, p.target_gas_velocity);
+      EXPECT_NEAR(r.phi.sum(), 1.0, 1e-13);
+      for (int k = 0; k < 5; ++k) {
+        EXPECT_GT(r.phi(k), 0.0);
+        EXPECT_GT(r.theta(k), 0.0);
+      }
+    }
+  }
+}
+
+TEST(ContinuumRiserSteady, ResidualFallsBelowEveryRequestedTolerance) {
+  RiserParams p;
+  p.eps_s = 0.0125;
+  const RiserRhs rhs(p, read_continuum_inputs(kSample, 5));
+  double prev_iter = 0;
+  for (double tol : {1e-6, 1e-9, 1e-12}) {
+    SteadyOptions o;
+    o.solver = SteadySolver::Steady;
+    o.residual_tol = tol;
+    const RiserResult r = solve_direct(rhs, o);
+    EXPECT_LT(r.steady_residual, tol);
+    EXPECT_GE(r.newton_iterations, prev_iter);
+    prev_iter = r.newton_iterations;
+    // the residual is the model's own: recompute it from the returned state
+    std::vector<double> dz(r.state.size());
+    rhs(r.state.data(), dz.data(), 0.0);
+    EXPECT_DOUBLE_EQ(rhs.steady_residual(r.state.data(), dz.data()), r.steady_residual);
+    // the momentum invariant (mass-weighted mean velocity = 0) holds to the same tolerance [m/s]
+    const double mean_u = rhs.total_momentum(r.state.data()) / (p.rho_s * p.eps_s + p.rho_g * (1.0 - p.eps_s));
+    EXPECT_LT(std::abs(mean_u), tol);
+    EXPECT_LT(r.mass_conservation_error, 1e-14);
+  }
+}
+
+TEST(ContinuumRiserSteady, PoorGuessFailsDirectlyAndAutoFallsBackToTheTransientWarmStart) {
+  // A guess next to the T -> 0 absorbing state (ERRATA): all singlets at rest with
+  // theta = 1e-14 m^2/s^2. Every rate scales with sqrt(T); plain Newton from there (no pseudo
+  // time) does not converge in 60 iterations. auto must fall back to the transient warm start
+  // and find the transient's root (same bound as the sweep test).
+  RiserParams p;
+  p.eps_s = 0.01;
+  const RiserRhs rhs(p, read_continuum_inputs(kSample, 5));
+  Eigen::VectorXd n = Eigen::VectorXd::Zero(5), u = Eigen::VectorXd::Zero(5), th = Eigen::VectorXd::Constant(5, 1e-14);
+  n(0) = rhs.primaries_per_volume();
+  SteadyOptions o;
+  o.initial_guess = rhs.state_from_primitives(n, u, th, 0.0);
+  o.initial_pseudo_dt = std::numeric_limits<double>::infinity();  // plain Newton
+  o.max_iterations = 60;
+  o.solver = SteadySolver::Steady;
+  try {
+    solve_direct(rhs, o);
+    FAIL() << "Newton from the absorbing-state guess was expected to fail";
+  } catch (const NumericalFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("direct steady solve failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("eps_s = 0.01"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(solve_steady(rhs, o), NumericalFailure);
+  o.solver = SteadySolver::Auto;
+  const RiserResult a = solve_steady(rhs, o);
+  EXPECT_EQ(a.solver_used, "steady_after_warm_start");
+  EXPECT_FALSE(a.fallback_reason.empty());
+  EXPECT_GT(a.warm_start_time, 0.0);
+  EXPECT_LT(a.steady_residual, o.residual_tol);
+  const RiserResult t = solve_transient(rhs);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(a.phi(k), t.phi(k), 10.0 * t.steady_residual * t.phi(k));
+}
+
+TEST(ContinuumRiserSteady, AutoOnOneSizeWithoutEnergyDynamicsStillReturnsTheSteadyState) {
+  // One size with the collisional energy off: theta has no equation (a zero row of the
+  // Jacobian), the slip balance is still a root. Whatever path auto takes, it must return the
+  // transient's slip.
+  RiserParams p;
+  p.sizes = 1;
+  p.aggregation = p.breakage = false;
+  p.collisional_energy = false;
+  p.eps_s = 0.01;
+  const RiserRhs rhs(p, cohesionless_inputs(1, p.d1));
+  const RiserResult a = solve_steady(rhs);
+  const RiserResult t = solve_transient(rhs);
+  EXPECT_NEAR(a.u(0), t.u(0), 1e-6) << a.solver_used << ": " << a.fallback_reason;
+  EXPECT_LT(a.steady_residual, p.steady_tol);
+}
+
+TEST(ContinuumRiserSteady, BadOptionsAreRejectedNamingTheParameter) {
+  RiserParams p;
+  const RiserRhs rhs(p, read_continuum_inputs(kSample, 5));
+  auto expect_named = [&](SteadyOptions o, const std::string& name) {
+    try {
+      solve_steady(rhs, o);
+      ADD_FAILURE() << name << " accepted";
+    } catch (const InvalidParameter& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  SteadyOptions o;
+  o.residual_tol = 0;
+  expect_named(o, "SteadyOptions.residual_tol");
+  o = {};
+  o.max_iterations = 0;
+  expect_named(o, "SteadyOptions.max_iterations");
+  o = {};
+  o.initial_pseudo_dt = -1;
+  expect_named(o, "SteadyOptions.initial_pseudo_dt");
+  o = {};
+  o.empty_seed = 0.5;
+  expect_named(o, "SteadyOptions.empty_seed");
+  o = {};
+  o.initial_guess = {1.0, 2.0};
+  expect_named(o, "SteadyOptions.initial_guess");
+  o = {};
+  o.initial_guess = rhs.initial_state();
+  o.initial_guess[3] = std::numeric_limits<double>::quiet_NaN();
+  expect_named(o, "SteadyOptions.initial_guess[3]");
+  try {
+    parse_steady_solver("newton", "--solver");
+    ADD_FAILURE();
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("--solver = 'newton'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(parse_steady_solver("auto"), SteadySolver::Auto);
+  EXPECT_STREQ(to_string(SteadySolver::Transient), "transient");
 }

@@ -5,7 +5,9 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include <boost/numeric/odeint.hpp>
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 #include <exception>
 #include <string>
@@ -206,44 +208,541 @@ RiserResult outputs_from_state(const RiserRhs& rhs, const State& z) {
   return r;
 }
 
-RiserResult solve_steady(const RiserRhs& rhs, ProgressSink* progress) {
-  const RiserParams& p = rhs.params();
-  State z = rhs.initial_state();
-  State dz(z.size());
+namespace {
+
+/// The transient integration from the paper's initial state, resumable: advance_until() integrates
+/// in chunks of check_interval until the residual is below a bound (or max_time), and keeps z, t,
+/// dt and the counts, so that a warm start (auto) continues into the full transient with exactly
+/// the steps one uninterrupted run takes.
+struct TransientRun {
+  const RiserRhs& rhs;
+  State z;
+  State dz;
   IntegrationStats total;
-  double t = 0, dt = p.initial_dt, residual = std::numeric_limits<double>::infinity();
-  const double p_scale = p.rho_s * p.eps_s * std::max(p.gravity, 1.0);
-  double max_momentum = 0;
-  while (t < p.max_time) {
-    const double t1 = std::min(t + p.check_interval, p.max_time);
-    const IntegrationStats st = integrate_adaptive(rhs, p.stepper, p.abs_tol, p.rel_tol, z, t, t1, dt);
-    total.steps += st.steps;
-    total.rejected += st.rejected;
-    total.rhs_evals += st.rhs_evals;
-    total.jacobian_evals += st.jacobian_evals;
-    t = t1;
-    if (dt <= 0) dt = p.initial_dt;
-    rhs(z.data(), dz.data(), t);
-    residual = rhs.steady_residual(z.data(), dz.data());
-    max_momentum = std::max(max_momentum, std::abs(rhs.total_momentum(z.data())) / (p_scale * t));
-    report_progress(progress, std::min(1.0, std::log10(1.0 + 1.0 / residual) / std::log10(1.0 + 1.0 / p.steady_tol)),
-                    "riser eps_s = " + format_number(p.eps_s));
-    if (residual < p.steady_tol) break;
+  double t = 0, dt = 0, residual = std::numeric_limits<double>::infinity(), max_momentum = 0;
+
+  explicit TransientRun(const RiserRhs& r) : rhs(r), z(r.initial_state()), dz(z.size()), dt(r.params().initial_dt) {}
+
+  /// Integrates until residual < tol or t = max_time; returns whether residual < tol.
+  bool advance_until(double tol, ProgressSink* progress) {
+    const RiserParams& p = rhs.params();
+    const double p_scale = p.rho_s * p.eps_s * std::max(p.gravity, 1.0);
+    while (t < p.max_time && !(residual < tol)) {
+      const double t1 = std::min(t + p.check_interval, p.max_time);
+      const IntegrationStats st = integrate_adaptive(rhs, p.stepper, p.abs_tol, p.rel_tol, z, t, t1, dt);
+      total.steps += st.steps;
+      total.rejected += st.rejected;
+      total.rhs_evals += st.rhs_evals;
+      total.jacobian_evals += st.jacobian_evals;
+      t = t1;
+      if (dt <= 0) dt = p.initial_dt;
+      rhs(z.data(), dz.data(), t);
+      residual = rhs.steady_residual(z.data(), dz.data());
+      max_momentum = std::max(max_momentum, std::abs(rhs.total_momentum(z.data())) / (p_scale * t));
+      report_progress(progress, std::min(1.0, std::log10(1.0 + 1.0 / residual) / std::log10(1.0 + 1.0 / p.steady_tol)),
+                      "riser eps_s = " + format_number(p.eps_s));
+    }
+    return residual < tol;
   }
-  if (!(residual < p.steady_tol))
-    throw NumericalFailure("riser eps_s = " + format_number(p.eps_s) + ": no steady state by t = " +
-                           format_number(p.max_time) + " s (residual " + format_number(residual) + " >= continuum.steady_tol " +
-                           format_number(p.steady_tol) + "); raise continuum.max_time");
+
+  RiserResult finish() const {
+    const RiserParams& p = rhs.params();
+    if (!(residual < p.steady_tol))
+      throw NumericalFailure("riser eps_s = " + format_number(p.eps_s) + ": no steady state by t = " +
+                             format_number(p.max_time) + " s (residual " + format_number(residual) +
+                             " >= continuum.steady_tol " + format_number(p.steady_tol) + "); raise continuum.max_time");
+    RiserResult r = outputs_from_state(rhs, z);
+    r.steady = true;
+    r.time_to_steady = t;
+    r.stats = total;
+    r.momentum_error = max_momentum;
+    r.solver_used = "transient";
+    return r;
+  }
+};
+
+}  // namespace
+
+RiserResult solve_transient(const RiserRhs& rhs, ProgressSink* progress) {
+  TransientRun run(rhs);
+  run.advance_until(rhs.params().steady_tol, progress);
+  return run.finish();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Direct steady solve: pseudo-transient continuation (PTC) with SER, Newton in log variables.
+// ---------------------------------------------------------------------------------------------
+
+SteadySolver parse_steady_solver(const std::string& name, const std::string& what) {
+  if (name == "steady") return SteadySolver::Steady;
+  if (name == "transient") return SteadySolver::Transient;
+  if (name == "auto") return SteadySolver::Auto;
+  throw InvalidParameter(what + " = '" + name + "': must be one of steady, transient, auto");
+}
+
+const char* to_string(SteadySolver s) {
+  switch (s) {
+    case SteadySolver::Steady: return "steady";
+    case SteadySolver::Transient: return "transient";
+    case SteadySolver::Auto: return "auto";
+  }
+  throw InvalidParameter("SteadySolver: unknown enumerator");
+}
+
+void validate(const SteadyOptions& o) {
+  require_in_range("SteadyOptions.residual_tol", o.residual_tol, Range::open(0.0, 1.0), "1/s");
+  require_in_range("SteadyOptions.max_iterations", o.max_iterations, Range::closed(1, 100000));
+  require_in_range("SteadyOptions.initial_pseudo_dt", o.initial_pseudo_dt, Range::open_closed(0.0, Range::inf), "s");
+  require_in_range("SteadyOptions.jacobian_reuse", o.jacobian_reuse, Range::closed(1, 1000));
+  require_in_range("SteadyOptions.max_residual_growth", o.max_residual_growth, Range::open_closed(1.0, Range::inf));
+  require_in_range("SteadyOptions.max_log_step", o.max_log_step, Range::positive());
+  require_in_range("SteadyOptions.empty_seed", o.empty_seed, Range::open_closed(0.0, 0.01));
+  require_in_range("SteadyOptions.absorbing_theta_ratio", o.absorbing_theta_ratio, Range::open(0.0, 1.0));
+  require_in_range("SteadyOptions.warm_start_residual", o.warm_start_residual, Range::open(0.0, 1.0), "1/s");
+  for (std::size_t k = 0; k < o.initial_guess.size(); ++k)
+    if (!std::isfinite(o.initial_guess[k]))
+      throw InvalidParameter("SteadyOptions.initial_guess[" + std::to_string(k) + "] = " +
+                             format_number(o.initial_guess[k]) + ": must be finite");
+}
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+/// The riser in the solver's variables x = (ln z_n,i, u_i [m/s], ln theta_i [ln(m^2/s^2)], u_g [m/s])
+/// and the function whose root is the steady state:
+///   G_n,i = d ln z_n,i/dt = f_n,i / z_n,i                               [1/s]
+///   G_u,i = du_i/dt = (f_p,i - u_i i f_n,i) / phi_i                      [m/s^2]
+///   G_T,i = d ln theta_i/dt = (f_E,i - theta_i i f_n,i) / (phi_i theta_i) [1/s]
+///   G_g   = du_g/dt = f_g                                                [m/s^2]
+/// (f = dz/dt of RiserRhs, phi_i = i z_n,i) with two rows replaced by the invariants of the
+/// transient: row n,1 by C_mass = sum_i i z_n,i - 1 and row g by
+/// C_mom = (rho_s eps_s sum_i phi_i u_i + rho_g eps_g u_g)/(rho_s eps_s + rho_g eps_g) [m/s] (= 0:
+/// the transient starts from rest and conserves momentum, Eq. 20 + Eq. 28). Their rows of the
+/// pseudo-time mass matrix M are 0 (algebraic), every other diagonal entry is 1.
+class LogSystem {
+ public:
+  explicit LogSystem(const RiserRhs& rhs) : rhs_(rhs), S_(rhs.sizes()), N_(rhs.state_size()) {
+    const RiserParams& p = rhs.params();
+    w_s_ = p.rho_s * p.eps_s;
+    w_g_ = p.rho_g * (1.0 - p.eps_s);
+  }
+  int size() const { return N_; }
+  int mass_row() const { return 0; }
+  int momentum_row() const { return 3 * S_; }
+  bool algebraic(int row) const { return row == mass_row() || row == momentum_row(); }
+  bool is_log(int k) const { return k < S_ || (k >= 2 * S_ && k < 3 * S_); }
+
+  /// The scaled state of x. The n_i are normalised to sum_i i z_n,i = 1 here, so that every
+  /// trial state conserves mass exactly (the closures reject eps_i > eps_s); the mass row of G
+  /// then fixes the free scale of the ln z_n,i.
+  std::vector<double> to_state(const VectorXd& x) const {
+    std::vector<double> z(static_cast<std::size_t>(N_));
+    double mass = 0;
+    for (int k = 0; k < S_; ++k) mass += (k + 1.0) * std::exp(x(k));
+    for (int k = 0; k < S_; ++k) {
+      const double zn = std::exp(x(k)) / mass;
+      z[static_cast<std::size_t>(k)] = zn;
+      z[static_cast<std::size_t>(S_ + k)] = (k + 1.0) * zn * x(S_ + k);
+      z[static_cast<std::size_t>(2 * S_ + k)] = (k + 1.0) * zn * std::exp(x(2 * S_ + k));
+    }
+    z[static_cast<std::size_t>(3 * S_)] = x(3 * S_);
+    return z;
+  }
+
+  /// x of a scaled state; empty sizes (phi_i < 1e-14, as in the paper's initial state) get
+  /// phi_i = seed and the mixture's u and theta (as RiserRhs::primitives regularises them), then
+  /// all n_i are rescaled to sum_i i z_n,i = 1. Populated sizes keep their state.
+  VectorXd from_state(const std::vector<double>& z, double seed) const {
+    const RiserPrimitives q = rhs_.primitives(z.data());
+    VectorXd x(N_);
+    double mass = 0;
+    std::vector<double> zn(static_cast<std::size_t>(S_));
+    for (int k = 0; k < S_; ++k) {
+      const double zk = z[static_cast<std::size_t>(k)];
+      zn[static_cast<std::size_t>(k)] = (k + 1.0) * zk < 1e-14 ? seed / (k + 1.0) : zk;
+      mass += (k + 1.0) * zn[static_cast<std::size_t>(k)];
+    }
+    for (int k = 0; k < S_; ++k) {
+      x(k) = std::log(zn[static_cast<std::size_t>(k)] / mass);
+      x(S_ + k) = q.u(k);
+      x(2 * S_ + k) = std::log(q.theta(k));
+    }
+    x(3 * S_) = q.u_g;
+    return x;
+  }
+
+  /// G(x) with the two invariant rows; f receives dz/dt, residual the RiserRhs steady residual.
+  /// false if the right-hand side is not finite there (NumericalFailure) or exp overflowed.
+  bool eval(const VectorXd& x, VectorXd& g, std::vector<double>& z, std::vector<double>& f, double& residual) const {
+    ++evals;
+    z = to_state(x);
+    f.assign(z.size(), 0.0);
+    for (double v : z)
+      if (!std::isfinite(v)) return false;
+    try {
+      rhs_(z.data(), f.data(), 0.0);
+    } catch (const NumericalFailure&) {
+      return false;
+    } catch (const InvalidParameter&) {  // a trial state outside a closure's range
+      return false;
+    }
+    g.resize(N_);
+    double mass = 0, mom = 0;
+    for (int k = 0; k < S_; ++k) {
+      const double zn = z[static_cast<std::size_t>(k)], phi = (k + 1.0) * zn, th = std::exp(x(2 * S_ + k));
+      mass += (k + 1.0) * std::exp(x(k));  // before normalisation
+      const double fn = f[static_cast<std::size_t>(k)];
+      g(k) = fn / zn;
+      g(S_ + k) = (f[static_cast<std::size_t>(S_ + k)] - x(S_ + k) * (k + 1.0) * fn) / phi;
+      g(2 * S_ + k) = (f[static_cast<std::size_t>(2 * S_ + k)] - th * (k + 1.0) * fn) / (phi * th);
+      mom += phi * x(S_ + k);
+    }
+    g(mass_row()) = mass - 1.0;
+    g(momentum_row()) = (w_s_ * mom + w_g_ * x(3 * S_)) / (w_s_ + w_g_);
+    residual = rhs_.steady_residual(z.data(), f.data());
+    for (int k = 0; k < N_; ++k)
+      if (!std::isfinite(g(k))) return false;
+    return std::isfinite(residual);
+  }
+
+  /// Residual used for convergence and SER: the RiserRhs residual and the invariants' defects.
+  static double combined(const VectorXd& g, double residual, int mass_row, int mom_row) {
+    return std::max({residual, std::abs(g(mass_row)), std::abs(g(mom_row))});
+  }
+
+  /// Forward-difference Jacobian dG/dx, h_l = sqrt(eps) max(|x_l|, 1) (ln variables) or
+  /// sqrt(eps) max(|x_l|, 0.1 m/s) (velocities). Throws NumericalFailure if G is not finite.
+  MatrixXd jacobian(const VectorXd& x, const VectorXd& g0) const {
+    ++jacobians;
+    MatrixXd J(N_, N_);
+    VectorXd xp = x, g1;
+    std::vector<double> z, f;
+    double res = 0;
+    const double sq = std::sqrt(std::numeric_limits<double>::epsilon());
+    for (int l = 0; l < N_; ++l) {
+      const double h = sq * std::max(std::abs(x(l)), is_log(l) ? 1.0 : 0.1);
+      xp(l) = x(l) + h;
+      if (!eval(xp, g1, z, f, res)) throw NumericalFailure("Jacobian: right-hand side not finite");
+      J.col(l) = (g1 - g0) / h;
+      xp(l) = x(l);
+    }
+    return J;
+  }
+
+  /// Largest real part of the eigenvalues of the linearisation on the invariant manifold: the
+  /// algebraic rows c = {mass, momentum} are eliminated with the variables {ln z_n,1, u_g} (index-1
+  /// DAE; J_cc is invertible), A = J_dd - J_dc J_cc^-1 J_cd.  [Eigen EigenSolver]
+  double max_growth_rate(const MatrixXd& J) const {
+    std::vector<int> d, c{mass_row(), momentum_row()};
+    for (int k = 0; k < N_; ++k)
+      if (!algebraic(k)) d.push_back(k);
+    const int nd = static_cast<int>(d.size());
+    MatrixXd Jdd(nd, nd), Jdc(nd, 2), Jcd(2, nd), Jcc(2, 2);
+    for (int a = 0; a < nd; ++a) {
+      for (int b = 0; b < nd; ++b) Jdd(a, b) = J(d[static_cast<std::size_t>(a)], d[static_cast<std::size_t>(b)]);
+      for (int b = 0; b < 2; ++b) {
+        Jdc(a, b) = J(d[static_cast<std::size_t>(a)], c[static_cast<std::size_t>(b)]);
+        Jcd(b, a) = J(c[static_cast<std::size_t>(b)], d[static_cast<std::size_t>(a)]);
+      }
+    }
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) Jcc(a, b) = J(c[static_cast<std::size_t>(a)], c[static_cast<std::size_t>(b)]);
+    const MatrixXd A = Jdd - Jdc * Jcc.partialPivLu().solve(Jcd);
+    const Eigen::EigenSolver<MatrixXd> es(A, false);
+    if (es.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+    return es.eigenvalues().real().maxCoeff();
+  }
+
+  mutable long evals = 0;
+  mutable long jacobians = 0;
+
+ private:
+  const RiserRhs& rhs_;
+  int S_, N_;
+  double w_s_ = 0, w_g_ = 0;
+};
+
+/// What one PTC-Newton attempt found.
+struct DirectOutcome {
+  bool converged = false;
+  std::string reason;  ///< why not
+  VectorXd x;
+  MatrixXd J;          ///< Jacobian at x (converged: at the root)
+  double residual = 0;
+  int iterations = 0;
+  long rejected = 0;
+  double growth = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// One attempt of PTC [KelleyKeyes1998]: (M/dt - J) dx = G(x), x += s dx with s limiting the change
+/// of every ln variable to max_log_step, dt_{k+1} = dt_k R_k / R_{k+1} (SER), dt = inf: Newton.
+/// A step whose G is not finite is retried with dt/4. Converged when R < residual_tol; then the
+/// root is checked: T -> 0 absorbing state, linear stability.
+DirectOutcome ptc_attempt(const LogSystem& sys, const RiserRhs& rhs, VectorXd x, const SteadyOptions& o) {
+  DirectOutcome out;
+  const int N = sys.size();
+  const int mr = sys.mass_row(), pr = sys.momentum_row();
+  VectorXd g, gn;
+  std::vector<double> z, f;
+  double res = 0;
+  if (!sys.eval(x, g, z, f, res)) {
+    out.reason = "right-hand side not finite at the initial guess";
+    return out;
+  }
+  double R = LogSystem::combined(g, res, mr, pr);
+  double dt = o.initial_pseudo_dt;
+  const double dt_min = std::isfinite(dt) ? 1e-8 * dt : 1e-8;
+  const int S = rhs.sizes();
+  MatrixXd J;
+  int age = 0;
+  double last_ratio = 1.0;
+  try {
+    while (true) {
+      if (R < o.residual_tol && res < o.residual_tol) break;
+      if (out.iterations >= o.max_iterations) {
+        out.reason = "no convergence in " + std::to_string(o.max_iterations) + " iterations (residual " + format_number(R) + ")";
+        out.x = x;
+        out.residual = R;
+        return out;
+      }
+      ++out.iterations;
+      // Jacobian reuse (chord steps): a fresh FD Jacobian after a rejected step, when the last
+      // step reduced the residual by less than half, or every jacobian_reuse iterations.
+      if (J.size() == 0 || age >= o.jacobian_reuse || last_ratio > 0.5) {
+        J = sys.jacobian(x, g);
+        age = 0;
+      }
+      ++age;
+      bool accepted = false;
+      for (int tries = 0; tries < 60 && !accepted; ++tries) {
+        MatrixXd A = -J;
+        if (std::isfinite(dt))
+          for (int k = 0; k < N; ++k)
+            if (!sys.algebraic(k)) A(k, k) += 1.0 / dt;
+        const Eigen::PartialPivLU<MatrixXd> lu(A);
+        VectorXd dx = lu.solve(g);
+        if (!dx.allFinite()) {
+          dt = std::isfinite(dt) ? 0.25 * dt : 1.0;
+          ++out.rejected;
+          J = sys.jacobian(x, g);
+          age = 1;
+          continue;
+        }
+        // A step that changes some n_i or theta_i by more than a factor exp(max_log_step) means
+        // the pseudo step is too long for the linearisation: shorten it (no new evaluations).
+        double big = 0;
+        for (int k = 0; k < N; ++k)
+          if (sys.is_log(k)) big = std::max(big, std::abs(dx(k)));
+        if (big > o.max_log_step) {
+          const double shorter = std::isfinite(dt) ? dt * 0.5 * o.max_log_step / big : 1.0;
+          if (o.shorten_long_steps && shorter >= dt_min) {
+            dt = shorter;
+            ++out.rejected;
+            continue;
+          }
+          dx *= o.max_log_step / big;  // damped step along the PTC direction
+        }
+        const VectorXd xn = x + dx;
+        double resn = 0;
+        if (!sys.eval(xn, gn, z, f, resn)) {
+          dt = std::isfinite(dt) ? 0.25 * dt : 1.0;
+          ++out.rejected;
+          if (dt < dt_min) throw NumericalFailure("pseudo time step underflow");
+          if (age > 1) {
+            J = sys.jacobian(x, g);
+            age = 1;
+          }
+          continue;
+        }
+        const double Rn = LogSystem::combined(gn, resn, mr, pr);
+        if (Rn > o.max_residual_growth * R) {  // shorter pseudo step, fresh Jacobian
+          dt = std::isfinite(dt) ? 0.25 * dt : 1.0;
+          ++out.rejected;
+          if (dt < dt_min) throw NumericalFailure("pseudo time step underflow");
+          if (age > 1) {
+            J = sys.jacobian(x, g);
+            age = 1;
+          }
+          continue;
+        }
+        last_ratio = Rn / std::max(R, 1e-300);
+        // SER: the pseudo step grows as the residual falls; dt = inf stays Newton.
+        if (std::isfinite(dt)) dt = std::min(std::max(dt * R / std::max(Rn, 1e-300), dt_min), 1e15);
+        x = xn;
+        g = gn;
+        R = Rn;
+        res = resn;
+        accepted = true;
+      }
+      if (!accepted) throw NumericalFailure("no acceptable step");
+    }
+    out.x = x;
+    out.residual = res;
+    // The root's checks. theta_bar = sum_i phi_i theta_i.
+    double th_bar = 0;
+    for (int k = 0; k < S; ++k) th_bar += (k + 1.0) * std::exp(x(k) + x(2 * S + k));
+    if (th_bar < o.absorbing_theta_ratio * rhs.params().initial_theta) {
+      out.reason = "converged to the T -> 0 absorbing state (theta_bar = " + format_number(th_bar) + " m^2/s^2)";
+      return out;
+    }
+    out.J = sys.jacobian(x, g);
+    out.growth = sys.max_growth_rate(out.J);
+    if (o.require_stable && !(out.growth < 0)) {
+      out.reason = "converged to an unstable root (largest growth rate " + format_number(out.growth) + " 1/s)";
+      return out;
+    }
+    out.converged = true;
+  } catch (const NumericalFailure& e) {
+    out.reason = e.what();
+    out.x = x;
+    out.residual = R;
+  }
+  return out;
+}
+
+RiserResult result_from_direct(const RiserRhs& rhs, const LogSystem& sys, const DirectOutcome& d) {
+  const std::vector<double> z = sys.to_state(d.x);
   RiserResult r = outputs_from_state(rhs, z);
+  const RiserParams& p = rhs.params();
+  std::vector<double> f(z.size());
+  rhs(z.data(), f.data(), 0.0);
+  // Momentum created per second at the root, relative to the solids' weight (the transient's
+  // momentum_error is the same rate averaged over the run).
+  const double dp = p.rho_s * p.eps_s * std::accumulate(f.begin() + rhs.sizes(), f.begin() + 2 * rhs.sizes(), 0.0) +
+                    p.rho_g * (1.0 - p.eps_s) * f[static_cast<std::size_t>(3 * rhs.sizes())];
+  r.momentum_error = std::abs(dp) / (p.rho_s * p.eps_s * std::max(p.gravity, 1.0));
   r.steady = true;
-  r.time_to_steady = t;
-  r.stats = total;
-  r.momentum_error = max_momentum;
+  r.time_to_steady = std::numeric_limits<double>::quiet_NaN();
+  r.solver_used = "steady";
+  r.newton_iterations = d.iterations;
+  r.max_growth_rate = d.growth;
+  r.stats.steps = d.iterations;
+  r.stats.rejected = d.rejected;
+  r.stats.rhs_evals = sys.evals;
+  r.stats.jacobian_evals = sys.jacobians;
+  return r;
+}
+
+[[noreturn]] void direct_failed(const RiserRhs& rhs, const DirectOutcome& d) {
+  throw NumericalFailure("riser eps_s = " + format_number(rhs.params().eps_s) + ": direct steady solve failed after " +
+                         std::to_string(d.iterations) + " iterations: " + d.reason);
+}
+
+/// Cross-check of a direct result against the transient: the transient's state z_t has residual
+/// R_t, so a same-root pair differs by dx ~ J^-1 G(x_t) (linearisation at the root); in ln
+/// variables dx_i is the relative difference of phi_i. Same root when the measured differences
+/// are within 2 x that prediction + 1e-9 (FD Jacobian error, second-order terms).
+void cross_check(const RiserRhs& rhs, const SteadyOptions& o, RiserResult& r, const MatrixXd& J_root,
+                 const VectorXd& x_root) {
+  const RiserResult t = solve_transient(rhs);
+  const LogSystem sys(rhs);
+  const int S = rhs.sizes();
+  const VectorXd xt = sys.from_state(t.state, o.empty_seed);
+  VectorXd gt;
+  std::vector<double> z, f;
+  double res = 0;
+  double predicted = std::numeric_limits<double>::infinity();
+  if (sys.eval(xt, gt, z, f, res) && J_root.size() > 0) {
+    const VectorXd dx = J_root.partialPivLu().solve(gt);
+    predicted = 0;
+    for (int k = 0; k < S; ++k) predicted = std::max(predicted, std::abs(dx(k)));
+  }
+  double worst = 0, worst_dev = 0;
+  for (int k = 0; k < S; ++k) {
+    worst = std::max(worst, std::abs(r.phi(k) - t.phi(k)) / t.phi(k));
+    worst_dev = std::max(worst_dev, std::abs((xt(k) - x_root(k))));
+  }
+  r.cross_checked = true;
+  r.transient_residual = t.steady_residual;
+  r.cross_check_max_rel_diff_phi = worst;
+  r.cross_check_rel_diff_total_entrainment = std::abs(r.total_entrainment - t.total_entrainment) / std::abs(t.total_entrainment);
+  r.cross_check_predicted_rel_diff_phi = predicted;
+  r.cross_check_same_root = worst_dev <= 2.0 * predicted + 1e-9;
+  if (!r.cross_check_same_root) {
+    // The transient defines the model's answer (the state reached from the paper's start).
+    RiserResult out = t;
+    out.cross_checked = true;
+    out.transient_residual = t.steady_residual;
+    out.cross_check_max_rel_diff_phi = worst;
+    out.cross_check_rel_diff_total_entrainment = r.cross_check_rel_diff_total_entrainment;
+    out.cross_check_predicted_rel_diff_phi = predicted;
+    out.cross_check_same_root = false;
+    out.newton_iterations = r.newton_iterations;
+    out.fallback_reason = "direct solve (" + r.solver_used + ") found another root: max |dphi|/phi = " +
+                          format_number(worst) + ", linearised prediction " + format_number(predicted);
+    r = out;
+  }
+}
+
+}  // namespace
+
+RiserResult solve_direct(const RiserRhs& rhs, const SteadyOptions& opts) {
+  validate(opts);
+  const LogSystem sys(rhs);
+  const std::vector<double> z0 = opts.initial_guess.empty() ? rhs.initial_state() : opts.initial_guess;
+  if (static_cast<int>(z0.size()) != rhs.state_size())
+    throw InvalidParameter("SteadyOptions.initial_guess has " + std::to_string(z0.size()) +
+                           " entries: must be empty or 3 S + 1 = " + std::to_string(rhs.state_size()));
+  const DirectOutcome d = ptc_attempt(sys, rhs, sys.from_state(z0, opts.empty_seed), opts);
+  if (!d.converged) direct_failed(rhs, d);
+  return result_from_direct(rhs, sys, d);
+}
+
+RiserResult solve_steady(const RiserRhs& rhs, const SteadyOptions& opts, ProgressSink* progress) {
+  validate(opts);
+  if (opts.solver == SteadySolver::Transient) return solve_transient(rhs, progress);  // nothing to cross-check
+  const LogSystem sys(rhs);
+  const std::vector<double> z0 = opts.initial_guess.empty() ? rhs.initial_state() : opts.initial_guess;
+  if (static_cast<int>(z0.size()) != rhs.state_size())
+    throw InvalidParameter("SteadyOptions.initial_guess has " + std::to_string(z0.size()) +
+                           " entries: must be empty or 3 S + 1 = " + std::to_string(rhs.state_size()));
+  DirectOutcome d = ptc_attempt(sys, rhs, sys.from_state(z0, opts.empty_seed), opts);
+  RiserResult r;
+  if (d.converged) {
+    r = result_from_direct(rhs, sys, d);
+  } else if (opts.solver == SteadySolver::Steady) {
+    direct_failed(rhs, d);
+  } else {
+    // auto: the transient from the paper's start as a warm start, then PTC-Newton again ...
+    const std::string first = d.reason;
+    const int first_iterations = d.iterations;
+    const long first_evals = sys.evals;
+    TransientRun run(rhs);
+    run.advance_until(opts.warm_start_residual, progress);
+    SteadyOptions o2 = opts;
+    const LogSystem sys2(rhs);
+    d = ptc_attempt(sys2, rhs, sys2.from_state(run.z, opts.empty_seed), o2);
+    if (d.converged) {
+      r = result_from_direct(rhs, sys2, d);
+      r.solver_used = "steady_after_warm_start";
+      r.warm_start_time = run.t;
+      r.newton_iterations += first_iterations;
+      r.stats.rhs_evals += first_evals + run.total.rhs_evals;
+      r.fallback_reason = first;
+    } else {
+      // ... and the full transient (the warm start continued) as the last resort.
+      run.advance_until(rhs.params().steady_tol, progress);
+      try {
+        r = run.finish();
+      } catch (const NumericalFailure& e) {
+        throw NumericalFailure(std::string(e.what()) + " (solver auto: the direct solve failed: " + first +
+                               "; after the transient warm start: " + d.reason + ")");
+      }
+      r.newton_iterations = first_iterations + d.iterations;
+      r.stats.rhs_evals += first_evals + sys2.evals;
+      r.fallback_reason = first + "; after the warm start: " + d.reason;
+    }
+  }
+  if (opts.cross_check && r.solver_used != "transient") cross_check(rhs, opts, r, d.J, d.x);
   return r;
 }
 
 std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
-                                     const std::vector<double>& eps_values, ProgressSink* progress) {
+                                     const std::vector<double>& eps_values, const SteadyOptions& opts,
+                                     ProgressSink* progress) {
+  validate(opts);
   // The runs are independent: one per thread where OpenMP is available (results in input order).
   const long n = static_cast<long>(eps_values.size());
   std::vector<RiserResult> out(eps_values.size());
@@ -257,7 +756,7 @@ std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumI
       RiserParams p = params;
       p.eps_s = eps_values[static_cast<std::size_t>(k)];
       const RiserRhs rhs(p, inputs);
-      out[static_cast<std::size_t>(k)] = solve_steady(rhs, nullptr);
+      out[static_cast<std::size_t>(k)] = solve_steady(rhs, opts, nullptr);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
     }

@@ -71,7 +71,7 @@ COHBENCH_VERIFICATION_CASE(V_PBE_004, "V-PBE-004", "single-size terminal slip eq
     p.abs_tol = p.rel_tol = 1e-12;
     p.steady_tol = 1e-9;
     const RiserRhs rhs(p, cohesionless_inputs(1, p.d1));
-    const RiserResult res = solve_steady(rhs);
+    const RiserResult res = solve_transient(rhs);
     const double w_ode = res.u_gas - res.u(0);
     const double w_root = slip_root(p);
     const auto br = kinetic::bso_drag(eps, kinetic::bso_reynolds(p.rho_g, p.mu_g, eps, w_root, p.d1)).branch;

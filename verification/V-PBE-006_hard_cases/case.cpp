@@ -92,8 +92,8 @@ COHBENCH_VERIFICATION_CASE(V_PBE_006, "V-PBE-006", "hard cases: elastic energy c
     p.eps_s = 0.0075;
     RiserParams q = p;
     q.stepper = Stepper::Msbdf;
-    const RiserResult a = solve_steady(RiserRhs(p, sample));
-    const RiserResult b = solve_steady(RiserRhs(q, sample));
+    const RiserResult a = solve_transient(RiserRhs(p, sample));
+    const RiserResult b = solve_transient(RiserRhs(q, sample));
     double worst = 0;
     for (int k = 0; k < 5; ++k) worst = std::max(worst, std::abs(a.phi(k) - b.phi(k)) / a.phi(k));
     r.add(check_le("stiff start: max rel. difference phi_i dopri5 vs msbdf", worst, kSteadyTol,
