@@ -24,7 +24,7 @@ std::vector<double> to_vec(const Eigen::VectorXd& v) { return {v.data(), v.data(
 
 Json result_json(const continuum::RiserResult& r) {
   // Keys of the public contract first (issue #7), then extras.
-  return Json{{"eps_s", r.eps_s},
+  Json j{{"eps_s", r.eps_s},
               {"phi", to_vec(r.phi)},
               {"entrainment_kg_m2_s", to_vec(r.entrainment)},
               {"total_entrainment_kg_m2_s", r.total_entrainment},
@@ -39,7 +39,20 @@ Json result_json(const continuum::RiserResult& r) {
               {"momentum_error", r.momentum_error},
               {"steps", r.stats.steps},
               {"rejected_steps", r.stats.rejected},
-              {"rhs_evaluations", r.stats.rhs_evals}};
+              {"rhs_evaluations", r.stats.rhs_evals},
+              // direct steady solve (issue 14 item 4); time_to_steady_s is null when it found the state
+              {"solver_used", r.solver_used},
+              {"newton_iterations", r.newton_iterations},
+              {"max_growth_rate_1_s", r.max_growth_rate},
+              {"warm_start_time_s", r.warm_start_time},
+              {"fallback_reason", r.fallback_reason}};
+  if (r.cross_checked)
+    j["cross_check"] = Json{{"transient_steady_residual", r.transient_residual},
+                            {"max_rel_diff_phi", r.cross_check_max_rel_diff_phi},
+                            {"rel_diff_total_entrainment", r.cross_check_rel_diff_total_entrainment},
+                            {"predicted_rel_diff_phi", r.cross_check_predicted_rel_diff_phi},
+                            {"same_root", r.cross_check_same_root}};
+  return j;
 }
 
 Table sweep_table(const std::vector<continuum::RiserResult>& rs, int S) {
@@ -101,18 +114,29 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
                  "TABLE: CSV with '#' lines and columns i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m (i <= j).\n"
                  "--sweep runs riser.solids_fraction_sweep (0.0075 ... 0.02). --out DIR writes\n"
                  "riser_continuum_sweep.csv and Figure 4 (figure4_continuum.gp, .png with gnuplot).\n"
+                 "--solver: steady (direct PTC-Newton solve of the steady equations), transient (the\n"
+                 "integration above), auto (default: steady; on failure a transient warm start, then the\n"
+                 "full transient). --cross-check also integrates the transient and compares the roots.\n"
                  "Choices and numerics: see `cohbench scene show riser` (continuum.*) and docs/theory-riser.md.",
                  f, kOptJson | kOptOut | kOptScene);
   std::string inputs;
   double eps = -1;
   bool sweep = false;
+  std::string solver_name = "auto";
+  bool cross = false;
   p.options().add_options()("inputs", po::value<std::string>(&inputs)->value_name("TABLE"), "continuum-inputs CSV")(
       "eps-s", po::value<double>(&eps)->value_name("X"), "one total solids fraction in (0, 0.64)")(
-      "sweep", po::bool_switch(&sweep), "run the eps_s sweep (riser.solids_fraction_sweep)");
+      "sweep", po::bool_switch(&sweep), "run the eps_s sweep (riser.solids_fraction_sweep)")(
+      "solver", po::value<std::string>(&solver_name)->value_name("steady|transient|auto"),
+      "steady-state path (default auto: direct solve, transient fallback)")(
+      "cross-check", po::bool_switch(&cross), "also integrate the transient and check it reaches the same root");
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (inputs.empty()) throw UsageError("riser-continuum needs --inputs TABLE (e.g. reference-data/sample-continuum-inputs.csv)");
   if (sweep == (vm.count("eps-s") > 0)) throw UsageError("riser-continuum needs exactly one of --eps-s X or --sweep");
+  continuum::SteadyOptions sopts;
+  sopts.solver = continuum::parse_steady_solver(solver_name, "--solver");
+  sopts.cross_check = cross;
   scene::Scene sc = load_scene(f, scene::kRiserScene);
   if (!sweep) {
     require_in_range("--eps-s", eps, Range::open(0.0, 0.64));
@@ -123,16 +147,22 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
   const std::vector<double> eps_values = sweep ? sc.reals("riser.solids_fraction_sweep") : std::vector<double>{eps};
   TtyProgress progress(progress_wanted(f));
   const auto t0 = std::chrono::steady_clock::now();
-  const auto results = continuum::solve_sweep(params, in, eps_values, progress.enabled() ? &progress : nullptr);
+  const auto results = continuum::solve_sweep(params, in, eps_values, sopts, progress.enabled() ? &progress : nullptr);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   progress.finish();
+  for (const auto& r : results)
+    if (r.cross_checked && !r.cross_check_same_root)
+      std::cerr << "warning: eps_s = " << format_number(r.eps_s) << ": " << r.fallback_reason
+                << "; the transient's state is reported\n";
 
   if (!f.out.empty()) {
     const std::filesystem::path dir(f.out);
     Table t = sweep_table(results, params.sizes);
     t.set_meta("inputs", inputs);
     t.set_meta("stepper", continuum::to_string(params.stepper));
-    t.stamp_provenance("cohbench riser-continuum --inputs " + inputs + (sweep ? " --sweep" : " --eps-s " + format_number(eps)));
+    t.set_meta("solver", continuum::to_string(sopts.solver));
+    t.stamp_provenance("cohbench riser-continuum --inputs " + inputs + (sweep ? " --sweep" : " --eps-s " + format_number(eps)) +
+                        " --solver " + continuum::to_string(sopts.solver));
     t.write(dir / "riser_continuum_sweep.csv");
     const auto [lo, hi] = std::minmax_element(eps_values.begin(), eps_values.end());
     write_file_atomic(dir / "figure4_continuum.gp", figure4_script(params.sizes, *lo, *hi));
@@ -146,21 +176,34 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
       Json arr = Json::array();
       for (const auto& r : results) arr.push_back(result_json(r));
       print_json(Json{{"inputs", inputs}, {"sizes", params.sizes}, {"stepper", continuum::to_string(params.stepper)},
-                      {"wall_time_s", wall}, {"results", arr}});
+                      {"solver", continuum::to_string(sopts.solver)}, {"wall_time_s", wall}, {"results", arr}});
     } else {
       Json j = result_json(results.front());
       j["inputs"] = inputs;
       j["stepper"] = continuum::to_string(params.stepper);
+      j["solver"] = continuum::to_string(sopts.solver);
       j["wall_time_s"] = wall;
       print_json(j);
     }
     return kExitOk;
   }
-  std::cout << "riser-continuum: inputs " << inputs << ", S = " << params.sizes << ", stepper "
-            << continuum::to_string(params.stepper) << ", wall " << std::setprecision(3) << wall << " s\n";
+  std::cout << "riser-continuum: inputs " << inputs << ", S = " << params.sizes << ", solver "
+            << continuum::to_string(sopts.solver) << ", stepper " << continuum::to_string(params.stepper) << ", wall "
+            << std::setprecision(3) << wall << " s\n";
   for (const auto& r : results) {
-    std::cout << std::setprecision(6) << "eps_s = " << r.eps_s << "  (steady at t = " << r.time_to_steady
-              << " s, residual " << r.steady_residual << ", mass error " << r.mass_conservation_error << ")\n";
+    std::cout << std::setprecision(6) << "eps_s = " << r.eps_s << "  (";
+    if (r.solver_used == "transient")
+      std::cout << "steady at t = " << r.time_to_steady << " s";
+    else
+      std::cout << "direct solve, " << r.newton_iterations << " iterations"
+                << (r.warm_start_time > 0 ? ", transient warm start to t = " + format_number(r.warm_start_time) + " s" : "");
+    std::cout << ", residual " << r.steady_residual << ", mass error " << r.mass_conservation_error << ")\n";
+    if (!r.fallback_reason.empty()) std::cout << "  fallback: " << r.fallback_reason << "\n";
+    if (r.cross_checked)
+      std::cout << "  cross-check with the transient (residual " << r.transient_residual << "): max |dphi|/phi = "
+                << r.cross_check_max_rel_diff_phi << " (linearised prediction " << r.cross_check_predicted_rel_diff_phi
+                << "), " << (r.cross_check_same_root ? "same root" : "DIFFERENT ROOT: the transient's state is reported")
+                << "\n";
     std::cout << "  size  phi           u [m/s]       theta [m2/s2]  J [kg/m2/s]\n";
     for (int k = 0; k < params.sizes; ++k)
       std::cout << "  " << std::setw(4) << k + 1 << "  " << std::setw(12) << r.phi(k) << "  " << std::setw(12) << r.u(k)

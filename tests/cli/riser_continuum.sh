@@ -15,6 +15,29 @@ assert abs(d['u_gas_m_s'] - 0.515) < 1e-12
 assert abs(sum(d['entrainment_kg_m2_s']) - d['total_entrainment_kg_m2_s']) < 1e-9
 assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
 " || { echo "contract values wrong"; fail=1; }
+# --solver (issue 14 item 4): the default auto path is the direct solve; transient and the
+# direct solve agree to 10x the transient's residual; --cross-check reports the same root.
+echo "$out" | python3 -c "
+import json,sys; d=json.load(sys.stdin)
+assert d['solver'] == 'auto' and d['solver_used'] == 'steady', (d['solver'], d['solver_used'])
+assert d['newton_iterations'] > 0 and d['time_to_steady_s'] is None and d['max_growth_rate_1_s'] < 0
+assert d['steady_residual'] < 1e-10
+" || { echo "direct-solve keys wrong"; fail=1; }
+outt=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --solver transient --json) || { echo "transient run failed"; fail=1; }
+python3 -c "
+import json,sys; a=json.loads(sys.argv[1]); t=json.loads(sys.argv[2])
+assert t['solver_used'] == 'transient' and t['time_to_steady_s'] > 0 and t['newton_iterations'] == 0
+r = t['steady_residual']
+for x, y in zip(a['phi'], t['phi']): assert abs(x - y) <= 10 * r * y, (x, y, r)
+" "$out" "$outt" || { echo "steady and transient disagree"; fail=1; }
+outc=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --cross-check --json) || { echo "cross-check run failed"; fail=1; }
+echo "$outc" | python3 -c "
+import json,sys; d=json.load(sys.stdin); c=d['cross_check']
+assert c['same_root'] is True and c['max_rel_diff_phi'] <= 2 * c['predicted_rel_diff_phi'] + 1e-9, c
+" || { echo "cross-check keys wrong"; fail=1; }
+err=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --solver newton 2>&1 >/dev/null); rc=$?
+[ $rc -eq 2 ] || { echo "--solver newton must exit 2 (got $rc)"; fail=1; }
+echo "$err" | grep -q -- "--solver = 'newton'" || { echo "bad --solver message does not name the option: $err"; fail=1; }
 "$cli" riser-continuum --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "missing --inputs must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.9 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "eps 0.9 must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.01 --sweep >/dev/null 2>&1; [ $? -eq 2 ] || { echo "both modes must exit 2"; fail=1; }
