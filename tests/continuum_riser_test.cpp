@@ -296,6 +296,9 @@ TEST(ContinuumRiserSteady, BadOptionsAreRejectedNamingTheParameter) {
   o.max_iterations = 0;
   expect_named(o, "SteadyOptions.max_iterations");
   o = {};
+  o.stall_iterations = 0;
+  expect_named(o, "SteadyOptions.stall_iterations");
+  o = {};
   o.initial_pseudo_dt = -1;
   expect_named(o, "SteadyOptions.initial_pseudo_dt");
   o = {};

@@ -293,6 +293,7 @@ void validate(const SteadyOptions& o) {
   require_in_range("SteadyOptions.residual_tol", o.residual_tol, Range::open(0.0, 1.0), "1/s");
   require_in_range("SteadyOptions.max_iterations", o.max_iterations, Range::closed(1, 100000));
   require_in_range("SteadyOptions.initial_pseudo_dt", o.initial_pseudo_dt, Range::open_closed(0.0, Range::inf), "s");
+  require_in_range("SteadyOptions.stall_iterations", o.stall_iterations, Range::closed(1, 100000));
   require_in_range("SteadyOptions.jacobian_reuse", o.jacobian_reuse, Range::closed(1, 1000));
   require_in_range("SteadyOptions.max_residual_growth", o.max_residual_growth, Range::open_closed(1.0, Range::inf));
   require_in_range("SteadyOptions.max_log_step", o.max_log_step, Range::positive());
@@ -496,13 +497,21 @@ DirectOutcome ptc_attempt(const LogSystem& sys, const RiserRhs& rhs, VectorXd x,
   const double dt_min = std::isfinite(dt) ? 1e-8 * dt : 1e-8;
   const int S = rhs.sizes();
   MatrixXd J;
-  int age = 0;
-  double last_ratio = 1.0;
+  int age = 0, best_it = 0;
+  double last_ratio = 1.0, best_R = std::numeric_limits<double>::infinity();
   try {
     while (true) {
       if (R < o.residual_tol && res < o.residual_tol) break;
-      if (out.iterations >= o.max_iterations) {
-        out.reason = "no convergence in " + std::to_string(o.max_iterations) + " iterations (residual " + format_number(R) + ")";
+      if (R < best_R) {
+        best_R = R;
+        best_it = out.iterations;
+      }
+      if (out.iterations >= o.max_iterations || out.iterations - best_it >= o.stall_iterations) {
+        out.reason = out.iterations >= o.max_iterations
+                         ? "no convergence in " + std::to_string(o.max_iterations) + " iterations (residual " + format_number(R) + ")"
+                         : "stalled: no residual below " + format_number(best_R) + " in the last " +
+                               std::to_string(o.stall_iterations) + " of " + std::to_string(out.iterations) +
+                               " iterations (residual " + format_number(R) + ")";
         out.x = x;
         out.residual = R;
         return out;

@@ -110,6 +110,8 @@ struct SteadyOptions {
   SteadySolver solver = SteadySolver::Auto;
   double residual_tol = 1e-10;         ///< accept when RiserRhs::steady_residual < this (0, 1)
   int max_iterations = 200;            ///< PTC/Newton iterations per attempt [1, 100000]
+  int stall_iterations = 40;           ///< give up when the residual has not reached a new minimum in this
+                                       ///< many iterations [1, 100000] (a stalled pseudo-transient)
   double initial_pseudo_dt = 1e-2;     ///< first pseudo time step [s] > 0 (inf: plain Newton)
   int jacobian_reuse = 4;              ///< a finite-difference Jacobian serves at most this many iterations [1, 1000]
   double max_residual_growth = Range::inf;  ///< reject a step whose residual grows by more than this factor (1, inf]
