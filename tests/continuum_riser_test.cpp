@@ -320,3 +320,26 @@ TEST(ContinuumRiserSteady, BadOptionsAreRejectedNamingTheParameter) {
   EXPECT_EQ(parse_steady_solver("auto"), SteadySolver::Auto);
   EXPECT_STREQ(to_string(SteadySolver::Transient), "transient");
 }
+
+TEST(ContinuumRiserSteady, AbsorbingTZeroStateIsRejected) {
+  // One cohesionless size without births and deaths: nothing generates granular energy, theta
+  // cools for ever (Haff) and every relative rate scales with sqrt(theta), so the residual of
+  // item 8 falls below a loose tolerance as theta -> 0. The direct solve must not return that
+  // state as a steady state (ERRATA: "T = 0 ... is an absorbing state").
+  RiserParams p;
+  p.sizes = 1;
+  p.aggregation = p.breakage = false;
+  p.eps_s = 0.01;
+  const RiserRhs rhs(p, cohesionless_inputs(1, p.d1));
+  SteadyOptions o;
+  o.solver = SteadySolver::Steady;
+  o.residual_tol = 1e-4;
+  o.max_iterations = 2000;
+  o.stall_iterations = 2000;
+  try {
+    solve_direct(rhs, o);
+    FAIL() << "the T -> 0 state was returned as a steady state";
+  } catch (const NumericalFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("absorbing"), std::string::npos) << e.what();
+  }
+}

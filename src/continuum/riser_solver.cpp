@@ -748,6 +748,13 @@ RiserResult solve_steady(const RiserRhs& rhs, const SteadyOptions& opts, Progres
   return r;
 }
 
+RiserResult solve_steady(const RiserRhs& rhs, ProgressSink* progress) { return solve_steady(rhs, SteadyOptions{}, progress); }
+
+std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
+                                     const std::vector<double>& eps_values, ProgressSink* progress) {
+  return solve_sweep(params, inputs, eps_values, SteadyOptions{}, progress);
+}
+
 std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
                                      const std::vector<double>& eps_values, const SteadyOptions& opts,
                                      ProgressSink* progress) {

@@ -72,11 +72,14 @@ struct RiserResult {
   double frame_shift = 0;              ///< velocity added to every phase [m/s]
   double steady_residual = 0;          ///< residual at the reported state
   double mass_conservation_error = 0;  ///< |sum_i i n_i / N0 - 1|
-  double momentum_error = 0;           ///< |total momentum| / (rho_s eps_s g t) before the shift [-]
+  double momentum_error = 0;           ///< transient: max over checks of |total momentum| / (rho_s eps_s g t)
+                                       ///< before the shift [-]; direct: |d(total momentum)/dt| / (rho_s eps_s g)
+                                       ///< at the root (the same rate, instantaneous)
   double time_to_steady = 0;           ///< simulated time at which the residual fell below steady_tol [s];
                                        ///< NaN when the direct solve found the state (no simulated time)
   bool steady = false;
-  IntegrationStats stats;
+  IntegrationStats stats;              ///< direct: steps = PTC-Newton iterations, rejected = shortened pseudo steps,
+                                       ///< rhs_evals = all evaluations (Jacobians, warm start included)
   std::vector<double> state;           ///< final scaled state (before the shift)
   // Direct solve (solve_direct / solve_steady with Steady or Auto); defaults for a transient run.
   std::string solver_used = "transient";  ///< "steady", "steady_after_warm_start" or "transient"
@@ -143,10 +146,17 @@ RiserResult solve_transient(const RiserRhs& rhs, ProgressSink* progress = nullpt
 /// result is returned with cross_check_same_root = false.
 RiserResult solve_steady(const RiserRhs& rhs, const SteadyOptions& opts = {}, ProgressSink* progress = nullptr);
 
+/// Same as solve_steady(rhs, SteadyOptions{}, progress) (the signature before issue 14 item 4,
+/// whose path was the transient; it is auto now).
+RiserResult solve_steady(const RiserRhs& rhs, ProgressSink* progress);
+
 /// The sweep over eps_s (each run independent).
 std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
                                      const std::vector<double>& eps_values, const SteadyOptions& opts = {},
                                      ProgressSink* progress = nullptr);
+/// Same as solve_sweep(params, inputs, eps_values, SteadyOptions{}, progress).
+std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumInputs& inputs,
+                                     const std::vector<double>& eps_values, ProgressSink* progress);
 
 /// Post-processing of a state into outputs (shift, fluxes); exposed for tests.
 RiserResult outputs_from_state(const RiserRhs& rhs, const std::vector<double>& z);
