@@ -232,8 +232,9 @@ TEST(ContinuumRiserSteady, ResidualFallsBelowEveryRequestedTolerance) {
 TEST(ContinuumRiserSteady, PoorGuessFailsDirectlyAndAutoFallsBackToTheTransientWarmStart) {
   // A guess next to the T -> 0 absorbing state (ERRATA): all singlets at rest with
   // theta = 1e-14 m^2/s^2. Every rate scales with sqrt(T); plain Newton from there (no pseudo
-  // time) does not converge in 60 iterations. auto must fall back to the transient warm start
-  // and find the transient's root (same bound as the sweep test).
+  // time) stalls (its residual rises from 26 to ~7e3 and never returns below the start's).
+  // auto must fall back to the transient warm start and find the transient's root (same bound
+  // as the sweep test).
   RiserParams p;
   p.eps_s = 0.01;
   const RiserRhs rhs(p, read_continuum_inputs(kSample, 5));

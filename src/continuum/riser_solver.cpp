@@ -294,6 +294,7 @@ void validate(const SteadyOptions& o) {
   require_in_range("SteadyOptions.max_iterations", o.max_iterations, Range::closed(1, 100000));
   require_in_range("SteadyOptions.initial_pseudo_dt", o.initial_pseudo_dt, Range::open_closed(0.0, Range::inf), "s");
   require_in_range("SteadyOptions.stall_iterations", o.stall_iterations, Range::closed(1, 100000));
+  require_in_range("SteadyOptions.jacobian_refresh_ratio", o.jacobian_refresh_ratio, Range::open_closed(0.0, Range::inf));
   require_in_range("SteadyOptions.jacobian_reuse", o.jacobian_reuse, Range::closed(1, 1000));
   require_in_range("SteadyOptions.max_residual_growth", o.max_residual_growth, Range::open_closed(1.0, Range::inf));
   require_in_range("SteadyOptions.max_log_step", o.max_log_step, Range::positive());
@@ -518,8 +519,9 @@ DirectOutcome ptc_attempt(const LogSystem& sys, const RiserRhs& rhs, VectorXd x,
       }
       ++out.iterations;
       // Jacobian reuse (chord steps): a fresh FD Jacobian after a rejected step, when the last
-      // step reduced the residual by less than half, or every jacobian_reuse iterations.
-      if (J.size() == 0 || age >= o.jacobian_reuse || last_ratio > 0.5) {
+      // step reduced the residual by less than the factor jacobian_refresh_ratio, or every
+      // jacobian_reuse iterations.
+      if (J.size() == 0 || age >= o.jacobian_reuse || last_ratio > o.jacobian_refresh_ratio) {
         J = sys.jacobian(x, g);
         age = 0;
       }

@@ -117,6 +117,7 @@ struct SteadyOptions {
                                        ///< many iterations [1, 100000] (a stalled pseudo-transient)
   double initial_pseudo_dt = 1e-2;     ///< first pseudo time step [s] > 0 (inf: plain Newton)
   int jacobian_reuse = 4;              ///< a finite-difference Jacobian serves at most this many iterations [1, 1000]
+  double jacobian_refresh_ratio = 0.5; ///< ... and is renewed after a step with R_new/R_old above this (0, inf]
   double max_residual_growth = Range::inf;  ///< reject a step whose residual grows by more than this factor (1, inf]
   bool shorten_long_steps = true;      ///< true: a step beyond max_log_step shortens dt (down to 1e-8 x the first dt,
                                        ///< then it is damped); false: the step is damped
