@@ -1,0 +1,474 @@
+// cohbench gas — variable-eps_g projection solver (see gas_solver.h).
+#include "gas/gas_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "core/validate.h"
+
+namespace cohbench::gas {
+
+namespace {
+constexpr const char* kStateFormat = "cohbench-gas-state-1";
+constexpr double kNormalStressFactor = 4.0 / 3.0;  // tau_aa = eps mu (2 - 2/3) d u_a/d x_a for a 1-D mode
+constexpr double kStokesBulk = 2.0 / 3.0;          // Stokes' hypothesis: zero bulk viscosity
+
+const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+void require_size(const std::vector<double>& v, std::size_t n, const std::string& name) {
+  if (v.size() != n)
+    throw InvalidParameter(name + ": " + std::to_string(v.size()) + " values, must be " + std::to_string(n) +
+                           " (one per cell of the grid)");
+}
+}  // namespace
+
+const char* to_string(TimeScheme s) {
+  switch (s) {
+    case TimeScheme::Euler: return "euler";
+    case TimeScheme::Heun: return "heun";
+    default: throw InvalidParameter("gas::TimeScheme: unknown value");
+  }
+}
+
+TimeScheme time_scheme_from_string(const std::string& s) {
+  if (s == "euler") return TimeScheme::Euler;
+  if (s == "heun") return TimeScheme::Heun;
+  throw InvalidParameter("gas time scheme = \"" + s + "\": must be one of euler, heun");
+}
+
+void validate(const GasParams& p) {
+  require_in_range("GasParams.density", p.density, Range::positive(), "kg/m^3");
+  require_in_range("GasParams.viscosity", p.viscosity, Range::positive(), "Pa s");
+  for (int a = 0; a < 3; ++a) {
+    const auto s = static_cast<std::size_t>(a);
+    require_in_range(std::string("GasParams.gravity.") + axis_name(a), p.gravity[s], Range{}, "m/s^2");
+    require_in_range(std::string("GasParams.mean_pressure_gradient.") + axis_name(a), p.mean_pressure_gradient[s],
+                     Range{}, "Pa/m");
+  }
+  require_in_range("GasParams.cfl", p.cfl, Range::open_closed(0.0, 1.0), "");
+  require_in_range("GasParams.viscous_safety", p.viscous_safety, Range::open_closed(0.0, 1.0), "");
+  require_in_range("GasParams.pressure_tolerance", p.pressure_tolerance, Range::open_closed(0.0, 1e-2), "");
+  require_in_range("GasParams.pressure_max_iterations", p.pressure_max_iterations, Range::at_least(1), "");
+}
+
+namespace {
+const GasParams& validated(const GasParams& p) {
+  validate(p);
+  return p;
+}
+}  // namespace
+
+GasSolver::GasSolver(const GridSpec& grid, const GasParams& params)
+    : grid_(grid),
+      params_(validated(params)),
+      poisson_(grid_, params_.preconditioner, params_.pressure_tolerance, params_.pressure_max_iterations) {
+  const std::size_t n = grid_.size();
+  eps_.assign(n, 1.0);
+  rate_.assign(n, 0.0);
+  p_.assign(n, 0.0);
+  phi1_.assign(n, 0.0);
+  phi2_.assign(n, 0.0);
+  for (auto* f : {&u_, &eps_f_, &src_, &gp_, &r0_, &r1_, &m0_, &u1_, &src_work_, &eps_f_new_})
+    for (auto& a : *f) a.assign(n, 0.0);
+  face_fractions(eps_, eps_f_);
+  eps_new_.assign(n, 1.0);
+  div_.assign(n, 0.0);
+  work_.assign(n, 0.0);
+}
+
+void GasSolver::face_fractions(const std::vector<double>& eps, FaceField& eps_f) const {
+  for (int a = 0; a < 3; ++a) {
+    auto& f = eps_f[static_cast<std::size_t>(a)];
+    for (std::size_t c = 0; c < grid_.size(); ++c) f[c] = 0.5 * (eps[c] + eps[grid_.minus(c, a)]);
+  }
+}
+
+void GasSolver::set_eps(const std::vector<double>& eps, EpsUpdate keep) {
+  require_size(eps, grid_.size(), "GasSolver::set_eps eps");
+  for (std::size_t c = 0; c < eps.size(); ++c)
+    require_in_range("GasSolver::set_eps eps[" + std::to_string(c) + "]", eps[c], Range::open_closed(0.0, 1.0), "");
+  FaceField old = eps_f_;
+  eps_ = eps;
+  face_fractions(eps_, eps_f_);
+  if (keep == EpsUpdate::KeepMomentum)
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t c = 0; c < grid_.size(); ++c) u_[a][c] *= old[a][c] / eps_f_[a][c];
+}
+
+void GasSolver::set_eps_rate(const std::vector<double>& r) {
+  require_size(r, grid_.size(), "GasSolver::set_eps_rate deps_dt");
+  double sum = 0, abs_sum = 0;
+  for (std::size_t c = 0; c < r.size(); ++c) {
+    require_in_range("GasSolver::set_eps_rate deps_dt[" + std::to_string(c) + "]", r[c], Range{}, "1/s");
+    sum += r[c];
+    abs_sum += std::abs(r[c]);
+  }
+  if (std::abs(sum) > kRateMeanTol * abs_sum)
+    throw InvalidParameter("GasSolver::set_eps_rate: sum of deps_dt = " + format_number(sum) + " 1/s (sum |deps_dt| = " +
+                           format_number(abs_sum) + "): must vanish to within " + format_number(kRateMeanTol) +
+                           " of sum |deps_dt|, as a periodic box keeps its gas volume");
+  rate_ = r;
+}
+
+void GasSolver::set_momentum_source(const FaceField& s) {
+  for (int a = 0; a < 3; ++a) require_size(s[static_cast<std::size_t>(a)], grid_.size(), std::string("GasSolver::set_momentum_source S_") + axis_name(a));
+  src_ = s;
+}
+
+std::vector<double>& GasSolver::momentum_source(int axis) {
+  require_in_range("GasSolver::momentum_source axis", axis, Range::closed(0, 2), "");
+  return src_[static_cast<std::size_t>(axis)];
+}
+
+void GasSolver::zero_momentum_source() {
+  for (auto& a : src_) std::fill(a.begin(), a.end(), 0.0);
+}
+
+void GasSolver::set_velocity(const FaceField& u) {
+  for (int a = 0; a < 3; ++a) {
+    const auto& ua = u[static_cast<std::size_t>(a)];
+    require_size(ua, grid_.size(), std::string("GasSolver::set_velocity u_") + axis_name(a));
+    for (std::size_t c = 0; c < ua.size(); ++c)
+      require_in_range(std::string("GasSolver::set_velocity u_") + axis_name(a) + "[" + std::to_string(c) + "]", ua[c],
+                       Range{}, "m/s");
+  }
+  u_ = u;
+}
+
+void GasSolver::set_mean_pressure_gradient(const Vec3& g) {
+  GasParams p = params_;
+  p.mean_pressure_gradient = g;
+  validate(p);
+  params_ = p;
+}
+
+double GasSolver::stable_dt() const {
+  const double nu = params_.viscosity / params_.density;
+  double emin = 1, emax = 0;
+  for (double e : eps_) {
+    emin = std::min(emin, e);
+    emax = std::max(emax, e);
+  }
+  double adv = 0, u2 = 0, ih2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    double umax = 0;
+    for (double v : u_[static_cast<std::size_t>(a)]) umax = std::max(umax, std::abs(v));
+    adv += umax / grid_.h(a);
+    u2 += umax * umax;
+    ih2 += 1 / (grid_.h(a) * grid_.h(a));
+  }
+  const double r_eps = emax / emin;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dt_adv = adv > 0 ? params_.cfl / adv : inf;
+  const double dt_visc = params_.viscous_safety / (2 * kNormalStressFactor * nu * r_eps * ih2);
+  const double dt_cd = u2 > 0 ? params_.viscous_safety * 2 * nu / u2 : inf;
+  return std::min({dt_adv, dt_visc, dt_cd});
+}
+
+Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps, const FaceField& eps_f, double t,
+                             FaceField& r) {
+  const std::size_t n = grid_.size();
+  const double rho = params_.density, mu = params_.viscosity;
+  // div u per cell (for the (2/3) div u I part of tau)
+  for (std::size_t c = 0; c < n; ++c) {
+    double d = 0;
+    for (int b = 0; b < 3; ++b) {
+      const auto& ub = u[static_cast<std::size_t>(b)];
+      d += (ub[grid_.plus(c, b)] - ub[c]) / grid_.h(b);
+    }
+    div_[c] = d;
+  }
+  const FaceField* src = &src_;
+  if (source_fn_) {
+    source_fn_(t, src_work_);
+    src = &src_work_;
+  }
+  Vec3 ext{};
+  const double vol = grid_.cell_volume();
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    const auto& ua = u[sa];
+    auto& ra = r[sa];
+    const double body = rho * params_.gravity[sa] - params_.mean_pressure_gradient[sa];
+    double e = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      ra[c] = eps_f[sa][c] * body + (*src)[sa][c];
+      e += ra[c];
+    }
+    ext[sa] = e * vol;
+    for (int b = 0; b < 3; ++b) {
+      const auto sb = static_cast<std::size_t>(b);
+      const auto& ub = u[sb];
+      const auto& mb_eps = eps_f[sb];
+      // F[c]: flux of a-momentum through the upper b-side of the control volume of a-face c,
+      // advective (rho eps u_b u_a) minus viscous (tau_ab). [Morinishi1998]
+      for (std::size_t c = 0; c < n; ++c) {
+        double f;
+        if (a == b) {  // at the centre of cell c
+          const std::size_t cp = grid_.plus(c, a);
+          const double m = 0.5 * (eps_f[sa][c] * ua[c] + eps_f[sa][cp] * ua[cp]);
+          const double adv = rho * m * 0.5 * (ua[c] + ua[cp]);
+          const double tau = eps[c] * mu * (2 * (ua[cp] - ua[c]) / grid_.h(a) - kStokesBulk * div_[c]);
+          f = adv - tau;
+        } else {  // at the edge between a-faces c and c + e_b
+          const std::size_t cb = grid_.plus(c, b), cba = grid_.minus(cb, a), ca = grid_.minus(c, a);
+          const double m = 0.5 * (mb_eps[cb] * ub[cb] + mb_eps[cba] * ub[cba]);
+          const double adv = rho * m * 0.5 * (ua[c] + ua[cb]);
+          const double e_edge = 0.25 * (eps[c] + eps[ca] + eps[cb] + eps[cba]);
+          const double tau = e_edge * mu * ((ua[cb] - ua[c]) / grid_.h(b) + (ub[cb] - ub[cba]) / grid_.h(a));
+          f = adv - tau;
+        }
+        work_[c] = f;
+      }
+      const double ih = 1 / grid_.h(b);
+      for (std::size_t c = 0; c < n; ++c) ra[c] -= (work_[c] - work_[grid_.minus(c, b)]) * ih;  // [Kellogg2023, Eq. (31)]
+    }
+  }
+  return ext;
+}
+
+PoissonStats GasSolver::project(FaceField& u, double dt, std::vector<double>& phi) {
+  const std::size_t n = grid_.size();
+  const double rho = params_.density;
+  // b = (rho/dt) (div(eps_f u*) + r): the discrete Eq. (30) after the correction. [Kellogg2023, Eq. (30)]
+  for (std::size_t c = 0; c < n; ++c) {
+    double d = 0;
+    for (int a = 0; a < 3; ++a) {
+      const auto sa = static_cast<std::size_t>(a);
+      const std::size_t cp = grid_.plus(c, a);
+      d += (eps_f_new_[sa][cp] * u[sa][cp] - eps_f_new_[sa][c] * u[sa][c]) / grid_.h(a);
+    }
+    work_[c] = rho / dt * (d + rate_[c]);
+  }
+  const PoissonStats st = poisson_.solve(work_, phi);
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    const double k = dt / (rho * grid_.h(a));
+    for (std::size_t c = 0; c < n; ++c) u[sa][c] -= k * (phi[c] - phi[grid_.minus(c, a)]);
+  }
+  return st;
+}
+
+void GasSolver::update_pressure_gradient() {
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    for (std::size_t c = 0; c < grid_.size(); ++c) gp_[sa][c] = (p_[c] - p_[grid_.minus(c, a)]) / grid_.h(a);
+  }
+}
+
+StepStats GasSolver::step(double dt) {
+  require_in_range("GasSolver::step dt", dt, Range::positive(), "s");
+  const std::size_t n = grid_.size();
+  const double rho = params_.density;
+  const double vol = grid_.cell_volume();
+  StepStats st;
+  st.dt = dt;
+  // eps^{n+1} = eps^n + dt r (the caller's rate, linear within the step)
+  for (std::size_t c = 0; c < n; ++c) {
+    eps_new_[c] = eps_[c] + dt * rate_[c];
+    if (!(eps_new_[c] > 0 && eps_new_[c] <= 1))
+      throw InvalidParameter("GasSolver::step: eps_g + dt * deps_dt in cell " + std::to_string(c) + " = " +
+                             format_number(eps_new_[c]) + " (dt = " + format_number(dt) + " s): must be in (0, 1]");
+  }
+  face_fractions(eps_new_, eps_f_new_);
+  poisson_.update(eps_f_new_);
+  auto record = [&](const PoissonStats& ps) {
+    st.pressure_iterations += ps.iterations;
+    st.pressure_residual = std::max(st.pressure_residual, ps.relative_residual);
+    st.removed_mean = std::max(st.removed_mean, std::abs(ps.removed_mean));
+  };
+  // Stage 1: rho eps_f^{n+1} u* = rho eps_f^n u^n + dt R(u^n, t^n); project.
+  const Vec3 ext0 = momentum_rhs(u_, eps_, eps_f_, time_s_, r0_);
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t c = 0; c < n; ++c) {
+      m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
+      u1_[a][c] = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
+    }
+  record(project(u1_, dt, phi1_));
+  Vec3 ext = ext0;
+  if (params_.scheme == TimeScheme::Euler) {
+    p_ = phi1_;
+    u_ = u1_;
+  } else {
+    // Stage 2 (Heun / SSP-RK2): rho eps_f^{n+1} u** = (m^n + rho eps_f^{n+1} u1 + dt R(u1, t^{n+1}))/2. [ShuOsher1988]
+    const Vec3 ext1 = momentum_rhs(u1_, eps_new_, eps_f_new_, time_s_ + dt, r1_);
+    for (std::size_t a = 0; a < 3; ++a) {
+      for (std::size_t c = 0; c < n; ++c)
+        u_[a][c] = 0.5 * (m0_[a][c] + rho * eps_f_new_[a][c] * u1_[a][c] + dt * r1_[a][c]) / (rho * eps_f_new_[a][c]);
+      ext[a] = 0.5 * (ext0[a] + ext1[a]);
+    }
+    record(project(u_, dt, phi2_));
+    for (std::size_t c = 0; c < n; ++c) p_[c] = 0.5 * phi1_[c] + phi2_[c];
+  }
+  eps_.swap(eps_new_);
+  eps_f_.swap(eps_f_new_);
+  update_pressure_gradient();
+  for (std::size_t a = 0; a < 3; ++a) {
+    double s = 0;
+    for (std::size_t c = 0; c < n; ++c) {
+      s += eps_f_[a][c] * gp_[a][c];
+      if (!std::isfinite(u_[a][c]))
+        throw NumericalFailure(std::string("GasSolver::step: u_") + axis_name(static_cast<int>(a)) + " on face " +
+                               std::to_string(c) + " is not finite at t = " + format_number(time_s_ + dt) +
+                               " s (dt = " + format_number(dt) + " s, stable_dt was exceeded?)");
+    }
+    st.pressure_impulse[a] = -dt * s * vol;
+    st.external_impulse[a] = dt * ext[a];
+  }
+  time_s_ += dt;
+  ++steps_;
+  return st;
+}
+
+AdvanceStats GasSolver::advance(double dt_total) {
+  require_in_range("GasSolver::advance dt_total", dt_total, Range::positive(), "s");
+  AdvanceStats as;
+  double remaining = dt_total;
+  while (remaining > 0) {
+    const double n_rest = std::ceil(remaining / stable_dt());
+    const double dt = n_rest <= 1 ? remaining : remaining / n_rest;
+    const StepStats st = step(dt);
+    remaining = n_rest <= 1 ? 0.0 : remaining - dt;
+    ++as.substeps;
+    as.pressure_iterations += st.pressure_iterations;
+    as.max_pressure_iterations = std::max(as.max_pressure_iterations, st.pressure_iterations);
+    for (std::size_t a = 0; a < 3; ++a) {
+      as.pressure_impulse[a] += st.pressure_impulse[a];
+      as.external_impulse[a] += st.external_impulse[a];
+    }
+  }
+  return as;
+}
+
+Vec3 GasSolver::cell_velocity(std::size_t c) const {
+  Vec3 v{};
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    v[sa] = 0.5 * (u_[sa][c] + u_[sa][grid_.plus(c, a)]);
+  }
+  return v;
+}
+
+Vec3 GasSolver::velocity_at(const Vec3& x) const {
+  Vec3 v{};
+  for (int a = 0; a < 3; ++a) v[static_cast<std::size_t>(a)] = grid_.interpolate(u_[static_cast<std::size_t>(a)].data(), face_location(a), x);
+  return v;
+}
+
+double GasSolver::eps_at(const Vec3& x) const { return grid_.interpolate(eps_.data(), Location::Centre, x); }
+
+Vec3 GasSolver::pressure_gradient_at(const Vec3& x) const {
+  Vec3 g{};
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    g[sa] = grid_.interpolate(gp_[sa].data(), face_location(a), x) + params_.mean_pressure_gradient[sa];
+  }
+  return g;
+}
+
+double GasSolver::pressure_at(const Vec3& x) const {
+  const Vec3 w = grid_.wrap(x);
+  double p = grid_.interpolate(p_.data(), Location::Centre, w);
+  for (std::size_t a = 0; a < 3; ++a) p += params_.mean_pressure_gradient[a] * w[a];
+  return p;
+}
+
+Vec3 GasSolver::total_momentum() const {
+  Vec3 m{};
+  for (std::size_t a = 0; a < 3; ++a) {
+    double s = 0;
+    for (std::size_t c = 0; c < grid_.size(); ++c) s += eps_f_[a][c] * u_[a][c];
+    m[a] = params_.density * s * grid_.cell_volume();
+  }
+  return m;
+}
+
+double GasSolver::total_mass() const {
+  double s = 0;
+  for (double e : eps_) s += e;
+  return params_.density * s * grid_.cell_volume();
+}
+
+std::vector<double> GasSolver::mass_flux_divergence() const {
+  std::vector<double> d(grid_.size(), 0.0);
+  for (std::size_t c = 0; c < grid_.size(); ++c)
+    for (int a = 0; a < 3; ++a) {
+      const auto sa = static_cast<std::size_t>(a);
+      const std::size_t cp = grid_.plus(c, a);
+      d[c] += (eps_f_[sa][cp] * u_[sa][cp] - eps_f_[sa][c] * u_[sa][c]) / grid_.h(a);
+    }
+  return d;
+}
+
+double GasSolver::continuity_residual() const {
+  const std::vector<double> d = mass_flux_divergence();
+  double worst = 0;
+  for (std::size_t c = 0; c < d.size(); ++c) worst = std::max(worst, std::abs(d[c] + rate_[c]));
+  return worst;
+}
+
+Json GasSolver::state() const {
+  Json j;
+  j["format"] = kStateFormat;
+  j["cells"] = grid_.spec().cells;
+  j["length_m"] = grid_.spec().length_m;
+  j["time_s"] = time_s_;
+  j["steps"] = steps_;
+  j["mean_pressure_gradient_pa_m"] = params_.mean_pressure_gradient;
+  j["eps"] = eps_;
+  j["eps_rate"] = rate_;
+  j["pressure"] = p_;
+  j["phi1"] = phi1_;
+  j["phi2"] = phi2_;
+  for (int a = 0; a < 3; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    j[std::string("u_") + axis_name(a)] = u_[sa];
+    j[std::string("source_") + axis_name(a)] = src_[sa];
+  }
+  return j;
+}
+
+void GasSolver::restore(const Json& j) {
+  try {
+    if (j.at("format").get<std::string>() != kStateFormat)
+      throw InvalidParameter("GasSolver::restore: format = " + j.at("format").dump() + ", must be " + kStateFormat);
+    if (j.at("cells").get<std::array<int, 3>>() != grid_.spec().cells ||
+        j.at("length_m").get<std::array<double, 3>>() != grid_.spec().length_m)
+      throw InvalidParameter("GasSolver::restore: the state's grid (cells " + j.at("cells").dump() + ", length_m " +
+                             j.at("length_m").dump() + ") differs from this solver's");
+    const std::size_t n = grid_.size();
+    auto field = [&](const char* key) {
+      auto v = j.at(key).get<std::vector<double>>();
+      require_size(v, n, std::string("GasSolver::restore ") + key);
+      return v;
+    };
+    std::vector<double> eps = field("eps"), rate = field("eps_rate"), p = field("pressure"), phi1 = field("phi1"),
+                        phi2 = field("phi2");
+    FaceField u, s;
+    for (int a = 0; a < 3; ++a) {
+      u[static_cast<std::size_t>(a)] = field((std::string("u_") + axis_name(a)).c_str());
+      s[static_cast<std::size_t>(a)] = field((std::string("source_") + axis_name(a)).c_str());
+    }
+    const double t = j.at("time_s").get<double>();
+    const long steps = j.at("steps").get<long>();
+    const Vec3 g = j.at("mean_pressure_gradient_pa_m").get<Vec3>();
+    set_mean_pressure_gradient(g);
+    set_eps(eps);
+    rate_ = rate;
+    set_velocity(u);
+    src_ = s;
+    p_ = p;
+    phi1_ = phi1;
+    phi2_ = phi2;
+    time_s_ = t;
+    steps_ = steps;
+    update_pressure_gradient();
+  } catch (const Json::exception& e) {
+    throw InvalidParameter(std::string("GasSolver::restore: malformed gas state: ") + e.what());
+  }
+}
+
+}  // namespace cohbench::gas
