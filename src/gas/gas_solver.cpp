@@ -164,7 +164,13 @@ double GasSolver::stable_dt() const {
   const double inf = std::numeric_limits<double>::infinity();
   const double dt_adv = adv > 0 ? params_.cfl / adv : inf;
   const double dt_visc = params_.viscous_safety / (2 * kNormalStressFactor * nu * r_eps * ih2);
-  const double dt_cd = u2 > 0 ? params_.viscous_safety * 2 * nu / u2 : inf;
+  // Central advection with explicit time stepping: Euler needs |1 + z| <= 1 for the resolved modes,
+  // z = -nu k^2 dt + i u k dt, i.e. dt <= 2 nu/|u|^2; Heun's |1 + z + z^2/2| <= 1 needs only
+  // (u k dt)^4/4 <= 2 nu k^2 dt, bounded over k <= pi/h by dt^3 <= 8 nu/(|u|^4 sum_a 1/h_a^2).
+  double dt_cd = inf;
+  if (u2 > 0)
+    dt_cd = params_.scheme == TimeScheme::Euler ? params_.viscous_safety * 2 * nu / u2
+                                                : params_.viscous_safety * std::cbrt(8 * nu / (u2 * u2 * ih2));
   return std::min({dt_adv, dt_visc, dt_cd});
 }
 

@@ -34,7 +34,8 @@
 //   Stable step (stable_dt): min of the advective limit cfl / sum_a (max|u_a|/h_a), the viscous
 //     limit viscous_safety / (2 (4/3) nu r_eps sum_a 1/h_a^2) (4/3 for the normal stress, r_eps =
 //     max eps / min eps bounds the variable-coefficient diffusivity) and the central-advection
-//     limit viscous_safety * 2 nu / sum_a max u_a^2; nu = mu/rho.
+//     limit of central advection, viscous_safety * 2 nu / U^2 (Euler) or viscous_safety *
+//     (8 nu / (U^4 sum_a 1/h_a^2))^(1/3) (Heun), U^2 = sum_a max u_a^2; nu = mu/rho.
 //   Sign convention: axes x, y, z; gravity acts in -y in the riser. Units: SI throughout.
 #pragma once
 #include <array>
@@ -65,7 +66,7 @@ struct GasParams {
   double cfl = 0.5;                  ///< advective Courant number [-], in (0, 1]
   double viscous_safety = 0.5;       ///< fraction of the explicit viscous limits [-], in (0, 1]
   TimeScheme scheme = TimeScheme::Heun;
-  Preconditioner preconditioner = Preconditioner::Jacobi;
+  Preconditioner preconditioner = Preconditioner::Fft;
   double pressure_tolerance = 1e-10;  ///< CG relative residual [-], in (0, 1e-2]
   int pressure_max_iterations = 2000;  ///< [-], >= 1
 };

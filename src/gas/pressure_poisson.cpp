@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unsupported/Eigen/FFT>
 
 #include "core/error.h"
 #include "core/validate.h"
@@ -14,6 +15,7 @@ const char* to_string(Preconditioner p) {
   switch (p) {
     case Preconditioner::Jacobi: return "jacobi";
     case Preconditioner::IncompleteCholesky: return "incomplete_cholesky";
+    case Preconditioner::Fft: return "fft";
     default: throw InvalidParameter("gas::Preconditioner: unknown value");
   }
 }
@@ -21,7 +23,65 @@ const char* to_string(Preconditioner p) {
 Preconditioner preconditioner_from_string(const std::string& s) {
   if (s == "jacobi") return Preconditioner::Jacobi;
   if (s == "incomplete_cholesky") return Preconditioner::IncompleteCholesky;
-  throw InvalidParameter("gas preconditioner = \"" + s + "\": must be one of jacobi, incomplete_cholesky");
+  if (s == "fft") return Preconditioner::Fft;
+  throw InvalidParameter("gas preconditioner = \"" + s + "\": must be one of jacobi, incomplete_cholesky, fft");
+}
+
+void FftPreconditioner::set_grid(const PeriodicGrid* grid) {
+  grid_ = grid;
+  const std::size_t n = grid_->size();
+  eig_.assign(n, 0.0);
+  sum_ih2_ = 0;
+  for (int a = 0; a < 3; ++a) sum_ih2_ += 1 / (grid_->h(a) * grid_->h(a));
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto m = grid_->ijk(c);
+    double mu = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double s = std::sin(M_PI * m[static_cast<std::size_t>(a)] / grid_->n(a));
+      mu += 4 * s * s / (grid_->h(a) * grid_->h(a));
+    }
+    eig_[c] = mu;
+  }
+  inv_eig_.assign(n, 0.0);
+}
+
+void FftPreconditioner::set_scale(double mean_diagonal) {
+  // the diagonal of -L_eps is sum_a (eps_f+ + eps_f-)/h_a^2, so eps_ref = mean diagonal / (2 sum 1/h^2)
+  const double eps_ref = mean_diagonal / (2 * sum_ih2_);
+  for (std::size_t c = 0; c < eig_.size(); ++c) inv_eig_[c] = c == 0 ? 0.0 : 1 / (eps_ref * eig_[c]);
+}
+
+Eigen::VectorXd FftPreconditioner::solve(const Eigen::VectorXd& r) const {
+  // 3-D DFT as 1-D transforms along x, y, z (Eigen FFT, kissfft: any n), divide, inverse.
+  const int nx = grid_->n(0), ny = grid_->n(1), nz = grid_->n(2);
+  const std::size_t n = grid_->size();
+  std::vector<std::complex<double>> w(n);
+  for (std::size_t c = 0; c < n; ++c) w[c] = r(static_cast<Eigen::Index>(c));
+  thread_local Eigen::FFT<double> fft;
+  thread_local std::vector<std::complex<double>> line_in, line_out;
+  auto pass = [&](int axis, bool inverse) {
+    const int len = grid_->n(axis);
+    line_in.resize(static_cast<std::size_t>(len));
+    line_out.resize(static_cast<std::size_t>(len));
+    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? static_cast<std::size_t>(nx) : static_cast<std::size_t>(nx) * ny;
+    const int o1 = axis == 0 ? ny : nx, o2 = axis == 2 ? ny : nz;
+    for (int q2 = 0; q2 < o2; ++q2)
+      for (int q1 = 0; q1 < o1; ++q1) {
+        const std::size_t base = axis == 0 ? grid_->index(0, q1, q2) : axis == 1 ? grid_->index(q1, 0, q2) : grid_->index(q1, q2, 0);
+        for (int i = 0; i < len; ++i) line_in[static_cast<std::size_t>(i)] = w[base + stride * static_cast<std::size_t>(i)];
+        if (inverse)
+          fft.inv(line_out.data(), line_in.data(), len);
+        else
+          fft.fwd(line_out.data(), line_in.data(), len);
+        for (int i = 0; i < len; ++i) w[base + stride * static_cast<std::size_t>(i)] = line_out[static_cast<std::size_t>(i)];
+      }
+  };
+  for (int a = 0; a < 3; ++a) pass(a, false);
+  for (std::size_t c = 0; c < n; ++c) w[c] *= inv_eig_[c];
+  for (int a = 0; a < 3; ++a) pass(a, true);
+  Eigen::VectorXd z(static_cast<Eigen::Index>(n));
+  for (std::size_t c = 0; c < n; ++c) z(static_cast<Eigen::Index>(c)) = w[c].real();
+  return z;
 }
 
 PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, double tolerance, int max_iterations)
@@ -29,16 +89,18 @@ PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, do
   require_in_range("GasParams.pressure_tolerance", tolerance, Range::open_closed(0.0, 1e-2), "");
   require_in_range("GasParams.pressure_max_iterations", max_iterations, Range::at_least(1), "");
   const std::size_t n = grid_.size();
-  const auto m = static_cast<Eigen::Index>(n - 1);  // unknowns: cells 1..n-1 (cell 0 pinned)
+  pinned_ = pc_ != Preconditioner::Fft;
+  const std::size_t first = pinned_ ? 1 : 0;  // unknowns: cells first..n-1 (cell 0 pinned or not)
+  const auto m = static_cast<Eigen::Index>(n - first);
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(7 * n);
-  for (std::size_t c = 1; c < n; ++c) {
-    const auto r = static_cast<Eigen::Index>(c - 1);
+  for (std::size_t c = first; c < n; ++c) {
+    const auto r = static_cast<Eigen::Index>(c - first);
     t.emplace_back(r, r, 1.0);
     for (int a = 0; a < 3; ++a)
       for (int s : {-1, 1}) {
         const std::size_t q = grid_.neighbour(c, a, s);
-        if (q != 0) t.emplace_back(r, static_cast<Eigen::Index>(q - 1), -1.0);
+        if (q >= first) t.emplace_back(r, static_cast<Eigen::Index>(q - first), -1.0);
       }
   }
   a_.resize(m, m);
@@ -50,7 +112,7 @@ PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, do
   for (Eigen::Index col = 0; col < a_.outerSize(); ++col)
     for (SpMat::InnerIterator it(a_, col); it; ++it) {
       const std::size_t pos = static_cast<std::size_t>(&it.valueRef() - a_.valuePtr());
-      const std::size_t rc = static_cast<std::size_t>(it.row()) + 1, cc = static_cast<std::size_t>(col) + 1;
+      const std::size_t rc = static_cast<std::size_t>(it.row()) + first, cc = static_cast<std::size_t>(col) + first;
       nz_face_[pos] = rc;
       if (rc == cc) continue;
       for (int a = 0; a < 3; ++a) {
@@ -63,6 +125,12 @@ PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, do
     cg_jacobi_->setTolerance(tolerance_);
     cg_jacobi_->setMaxIterations(max_iterations_);
     cg_jacobi_->analyzePattern(a_);
+  } else if (pc_ == Preconditioner::Fft) {
+    cg_fft_ = std::make_unique<std::remove_reference_t<decltype(*cg_fft_)>>();
+    cg_fft_->setTolerance(tolerance_);
+    cg_fft_->setMaxIterations(max_iterations_);
+    cg_fft_->preconditioner().set_grid(&grid_);
+    cg_fft_->analyzePattern(a_);
   } else {
     cg_ic_ = std::make_unique<std::remove_reference_t<decltype(*cg_ic_)>>();
     cg_ic_->setTolerance(tolerance_);
@@ -90,6 +158,7 @@ void PressurePoisson::update(const std::array<std::vector<double>, 3>& eps_face)
     }
   }
   if (cg_jacobi_) cg_jacobi_->factorize(a_);
+  if (cg_fft_) cg_fft_->factorize(a_);
   if (cg_ic_) {
     cg_ic_->factorize(a_);
     if (cg_ic_->preconditioner().info() != Eigen::Success)
@@ -123,10 +192,12 @@ PoissonStats PressurePoisson::solve(const std::vector<double>& b, std::vector<do
   mean /= static_cast<double>(n);
   st.removed_mean = mean;
   st.rhs_scale = scale;
-  Eigen::VectorXd rhs(static_cast<Eigen::Index>(n - 1)), guess(static_cast<Eigen::Index>(n - 1));
-  for (std::size_t c = 1; c < n; ++c) {
-    rhs(static_cast<Eigen::Index>(c - 1)) = -(b[c] - mean);  // A = -L_eps
-    guess(static_cast<Eigen::Index>(c - 1)) = phi[c] - phi[0];
+  const std::size_t first = pinned_ ? 1 : 0;
+  const double ref = pinned_ ? phi[0] : 0.0;
+  Eigen::VectorXd rhs(static_cast<Eigen::Index>(n - first)), guess(static_cast<Eigen::Index>(n - first));
+  for (std::size_t c = first; c < n; ++c) {
+    rhs(static_cast<Eigen::Index>(c - first)) = -(b[c] - mean);  // A = -L_eps
+    guess(static_cast<Eigen::Index>(c - first)) = phi[c] - ref;
   }
   Eigen::VectorXd x;
   Eigen::ComputationInfo info;
@@ -135,6 +206,11 @@ PoissonStats PressurePoisson::solve(const std::vector<double>& b, std::vector<do
     info = cg_jacobi_->info();
     st.iterations = static_cast<int>(cg_jacobi_->iterations());
     st.relative_residual = cg_jacobi_->error();
+  } else if (cg_fft_) {
+    x = cg_fft_->solveWithGuess(rhs, guess);
+    info = cg_fft_->info();
+    st.iterations = static_cast<int>(cg_fft_->iterations());
+    st.relative_residual = cg_fft_->error();
   } else {
     x = cg_ic_->solveWithGuess(rhs, guess);
     info = cg_ic_->info();
@@ -147,10 +223,8 @@ PoissonStats PressurePoisson::solve(const std::vector<double>& b, std::vector<do
                            format_number(st.relative_residual) + " > tolerance " + format_number(tolerance_));
   phi[0] = 0;
   double pm = 0;
-  for (std::size_t c = 1; c < n; ++c) {
-    phi[c] = x(static_cast<Eigen::Index>(c - 1));
-    pm += phi[c];
-  }
+  for (std::size_t c = first; c < n; ++c) phi[c] = x(static_cast<Eigen::Index>(c - first));
+  for (double p : phi) pm += p;
   pm /= static_cast<double>(n);
   for (double& p : phi) p -= pm;
   return st;

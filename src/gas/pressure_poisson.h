@@ -13,7 +13,14 @@
 //     column makes -L_eps symmetric positive definite; the deleted equation then holds because
 //     the others do and sum b = 0), and returns the zero-mean representative phi - mean(phi).
 //   Solver: Eigen's ConjugateGradient on -L_eps with a Jacobi (diagonal) or an incomplete
-//     Cholesky (IncompleteCholesky, AMD ordering) preconditioner; stop at relative residual
+//     Cholesky (IncompleteCholesky, AMD ordering) preconditioner on the pinned system, or with the
+//     FFT preconditioner on the full singular system: the exact inverse of the constant-coefficient
+//     operator -eps_ref L_1 (eps_ref = the mean of eps_f; the 7-point periodic Laplacian L_1 is
+//     diagonal in the discrete Fourier basis, eigenvalues sum_a 4 sin^2(pi m_a/n_a)/h_a^2), with the
+//     zero mode set to 0 so that the iterates stay in the zero-mean subspace. It is exact for a
+//     uniform eps_g (one iteration) and needs about (max eps/min eps)^(1/2)-scaled iterations
+//     otherwise, independent of the grid. FFTs: Eigen's unsupported FFT module (kissfft backend);
+//     stop at relative residual
 //     ||b' - A x|| / ||b'|| <= tolerance. The sparsity pattern is built once; update() refills the
 //     values from eps_f and refactors the preconditioner.
 //   Units: phi in the unit of b times m^2 divided by the unit of eps (-); the caller scales.
@@ -22,15 +29,16 @@
 #include <Eigen/SparseCore>
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "gas/grid.h"
 
 namespace cohbench::gas {
 
-enum class Preconditioner { Jacobi, IncompleteCholesky };
+enum class Preconditioner { Jacobi, IncompleteCholesky, Fft };
 const char* to_string(Preconditioner p);
-/// "jacobi" or "incomplete_cholesky"; throws InvalidParameter naming the value otherwise.
+/// "jacobi", "incomplete_cholesky" or "fft"; throws InvalidParameter naming the value otherwise.
 Preconditioner preconditioner_from_string(const std::string& s);
 
 /// Result of one solve.
@@ -39,6 +47,36 @@ struct PoissonStats {
   double relative_residual = 0;  ///< Eigen's estimate of ||b' - A x|| / ||b'||
   double removed_mean = 0;       ///< mean of b removed before the solve (unit of b)
   double rhs_scale = 0;          ///< max |b| (unit of b), to judge removed_mean against
+};
+
+/// Eigen-compatible preconditioner (analyzePattern/factorize/compute/solve/info): the exact FFT
+/// inverse of the constant-coefficient periodic operator, scaled by the mean diagonal of the
+/// matrix it is given. set_grid() must be called before compute().
+class FftPreconditioner {
+ public:
+  void set_grid(const PeriodicGrid* grid);
+  template <typename MatType>
+  FftPreconditioner& analyzePattern(const MatType&) { return *this; }
+  template <typename MatType>
+  FftPreconditioner& factorize(const MatType& mat) {
+    double d = 0;
+    for (Eigen::Index j = 0; j < mat.outerSize(); ++j)
+      for (typename MatType::InnerIterator it(mat, j); it; ++it)
+        if (it.index() == j) d += it.value();
+    set_scale(d / static_cast<double>(mat.rows()));
+    return *this;
+  }
+  template <typename MatType>
+  FftPreconditioner& compute(const MatType& mat) { return factorize(mat); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& r) const;
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+ private:
+  void set_scale(double mean_diagonal);
+  const PeriodicGrid* grid_ = nullptr;
+  std::vector<double> inv_eig_;  ///< 1 / (eps_ref mu_m), 0 for the zero mode
+  std::vector<double> eig_;      ///< mu_m = sum_a 4 sin^2(pi m_a/n_a)/h_a^2
+  double sum_ih2_ = 0;
 };
 
 class PressurePoisson {
@@ -66,12 +104,14 @@ class PressurePoisson {
   Preconditioner pc_;
   double tolerance_;
   int max_iterations_;
-  SpMat a_;                             ///< -L_eps without cell 0's row and column
+  bool pinned_ = true;                  ///< cell 0 removed (Jacobi, IC) or the full singular system (FFT)
+  SpMat a_;                             ///< -L_eps (without cell 0's row and column when pinned)
   std::vector<int> nz_axis_;            ///< per stored value: axis of its face, or -1 on the diagonal
   std::vector<std::size_t> nz_face_;    ///< per stored value: cell index of its face (or the row's cell)
   std::array<std::vector<double>, 3> eps_face_;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>> cg_jacobi_;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>> cg_ic_;
+  std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, FftPreconditioner>> cg_fft_;
 };
 
 }  // namespace cohbench::gas
