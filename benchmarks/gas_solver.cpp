@@ -10,12 +10,16 @@
 // The gas carries the Table 3 mean velocity 0.515 m/s in y plus a 5 % random perturbation,
 // gravity, the balancing mean gradient and a per-cell drag reaction equal to the local particle
 // weight, and each iteration steps the evolving state (warm-started pressure solves, as in a run).
-// Counters: CG iterations per step, stable dt, and the cost of one simulated second of gas.
+// Counters: CG iterations per step (Eigen's iterations(), summed over the two stages; Eigen counts
+// the iterations before the converged one, so an exact preconditioner reports 0), the stable dt,
+// and the wall time of one simulated second of gas. Extra rows: FFT at tolerance 1e-8, and Euler
+// (one stage).
 //
 // Run:  build/release/bench_gas_solver --benchmark_counters_tabular=true
 // Results: benchmarks/results/gas_solver.md
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -30,10 +34,12 @@ constexpr double kCellFill = 0.065;    // (pi/6) d^3 / (2 d)^3 for one particle 
 constexpr double kEpsS = 0.01;         // mean solids fraction
 constexpr double kG = 9.81;            // [m/s^2]
 
-std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered) {
+std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered, TimeScheme scheme, double tol) {
   const GridSpec spec = grid_for_box({0.3234375e-2, 1.4375e-2, 0.3234375e-2}, 128e-6);  // Table 3
   GasParams p;  // air of Table 3
   p.preconditioner = pc;
+  p.scheme = scheme;
+  p.pressure_tolerance = tol;
   auto sp = std::make_unique<GasSolver>(spec, p);  // not movable: its Poisson solver refers to its grid
   GasSolver& s = *sp;
   const std::size_t n = s.grid().size();
@@ -65,11 +71,13 @@ std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered) {
   return sp;
 }
 
-void BM_GasStep(benchmark::State& st, Preconditioner pc, bool unfiltered) {
-  const auto sp = make_riser(pc, unfiltered);
+void BM_GasStep(benchmark::State& st, Preconditioner pc, bool unfiltered, TimeScheme scheme = TimeScheme::Heun,
+                double tol = 1e-10) {
+  const auto sp = make_riser(pc, unfiltered, scheme, tol);
   GasSolver& s = *sp;
   long iters = 0, steps = 0;
   double dt_sum = 0;
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : st) {
     const double dt = s.stable_dt();
     const StepStats ss = s.step(dt);
@@ -78,12 +86,12 @@ void BM_GasStep(benchmark::State& st, Preconditioner pc, bool unfiltered) {
     ++steps;
     benchmark::DoNotOptimize(s.velocity(1).data());
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.counters["cells"] = static_cast<double>(s.grid().size());
   st.counters["cg_iters_per_step"] = static_cast<double>(iters) / static_cast<double>(steps);
   st.counters["dt_s"] = dt_sum / static_cast<double>(steps);
   // seconds of wall time per simulated second of gas = (time per step)/(dt)
-  st.counters["wall_per_sim_s"] =
-      benchmark::Counter(static_cast<double>(steps) / dt_sum, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["wall_s_per_sim_s"] = wall / dt_sum;
   st.counters["continuity"] = s.continuity_residual();
 }
 }  // namespace
@@ -94,5 +102,10 @@ BENCHMARK_CAPTURE(BM_GasStep, jacobi_uniform, Preconditioner::Jacobi, false)->Un
 BENCHMARK_CAPTURE(BM_GasStep, jacobi_unfiltered, Preconditioner::Jacobi, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GasStep, ichol_uniform, Preconditioner::IncompleteCholesky, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GasStep, ichol_unfiltered, Preconditioner::IncompleteCholesky, true)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_tol1e-8, Preconditioner::Fft, true, TimeScheme::Heun, 1e-8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_euler, Preconditioner::Fft, true, TimeScheme::Euler, 1e-10)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

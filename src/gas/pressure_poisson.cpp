@@ -153,7 +153,7 @@ void PressurePoisson::update(const std::array<std::vector<double>, 3>& eps_face)
       const std::size_t c = nz_face_[pos];
       double d = 0;
       for (std::size_t b = 0; b < 3; ++b)
-        d += (eps_face_[b][c] + eps_face_[b][grid_.neighbour(c, static_cast<int>(b), 1)]) * ih2[b];
+        d += (eps_face_[b][c] + eps_face_[b][grid_.plus(c, static_cast<int>(b))]) * ih2[b];
       v[pos] = d;
     }
   }
@@ -173,7 +173,7 @@ void PressurePoisson::apply(const std::vector<double>& x, std::vector<double>& y
     double s = 0;
     for (int a = 0; a < 3; ++a) {
       const auto ua = static_cast<std::size_t>(a);
-      const std::size_t up = grid_.neighbour(c, a, 1), lo = grid_.neighbour(c, a, -1);
+      const std::size_t up = grid_.plus(c, a), lo = grid_.minus(c, a);
       const double h2 = grid_.h(a) * grid_.h(a);
       s += (eps_face_[ua][up] * (x[up] - x[c]) - eps_face_[ua][c] * (x[c] - x[lo])) / h2;
     }
