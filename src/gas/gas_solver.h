@@ -29,7 +29,9 @@
 //     projection u = u* - (dt/rho) grad phi with div(eps_f^{n+1} grad phi) = (rho/dt)
 //     (div(eps_f^{n+1} u*) + r), so that div(eps_f^{n+1} u^{n+1}) = -r (the discrete Eq. (30)) to
 //     the solver tolerance. Euler: one stage (first order in time); Heun (SSP-RK2, default): two
-//     projected stages, the pressure being p' = phi_1/2 + phi_2 (second order in time for u).
+//     projected stages, the pressure being p' = phi_1/2 + phi_2: second order in time for u while
+//     eps_g is constant in time; with eps_g(t) the discrete continuity above is a backward-Euler
+//     form of Eq. (30) and the time order of u is 1 (V-GAS-001 measures both).
 //     The pressure solve (pressure_poisson.h) handles the periodic null space.
 //   Stable step (stable_dt): min of the advective limit cfl / sum_a (max|u_a|/h_a), the viscous
 //     limit viscous_safety / (2 (4/3) nu r_eps sum_a 1/h_a^2) (4/3 for the normal stress, r_eps =

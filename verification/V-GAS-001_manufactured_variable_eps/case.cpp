@@ -9,7 +9,10 @@
 // differences of the manufactured fields.
 // Grid sequence (N, 2N, N) cells on a 1 x 2 x 1 m box, dt proportional to h: Heun (SSP-RK2) must
 // converge at order 2 in the velocity (space and time both second order), Euler at order 1 (the
-// time error limits it). A fixed-grid dt sequence gives the time orders alone.
+// time error limits it). A fixed-grid dt sequence (Richardson differences) gives the time orders
+// alone: Heun 2 for a static eps(x) (c = 0); 1 for the moving eps, because the discrete Eq. (30),
+// (eps^{n+1} - eps^n)/dt + div(eps^{n+1} u^{n+1}) = 0, is a backward-Euler form: it imposes the
+// secant rate (the rate at t^{n+1/2}) at t^{n+1}, an O(dt) error in the divergent part of u.
 //
 // Run: cohbench verify --filter V-GAS-001   (--quick: N = 4, 8, 16, 32 (Euler to 16); default 6 ... 48;
 //      full 8 ... 64)
@@ -30,6 +33,7 @@ using namespace cohbench::gas;
 namespace {
 constexpr double kMinSpaceTimeOrder = 1.8;  // second-order space and time; asymptotic pair
 constexpr double kEulerOrderTol = 0.15;     // first order in time dominates with dt ~ h
+constexpr double kTimeOrderTol = 0.2;       // Richardson differences at dt/h = 0.1 ... 0.0125 (pre-asymptotic at the coarse end)
 constexpr double kDerivTol = 1e-6;          // nested central differences, h = 1e-4: O(h^2 k^4) ~ 1e-7 relative
 constexpr double kContinuityTol = 1e-8;     // CG relative residual 1e-12 times the RHS scale (1/s)
 constexpr double kPi = 3.14159265358979323846;
@@ -63,6 +67,26 @@ struct Field {
       for (std::size_t j = 0; j < 3; ++j) v[j] += m.amp * m.g(t) * m.k[j] * std::cos(m.arg(x, t));
     return v;
   }
+  /// Value, time derivative, gradient and Hessian in one pass (one sin and cos per term).
+  struct Jet {
+    double v = 0, t = 0;
+    Vec3 g{};
+    double H[3][3] = {};
+  };
+  Jet jet(const Vec3& x, double t) const {
+    Jet J;
+    J.v = c0;
+    for (const auto& m : terms) {
+      const double s = std::sin(m.arg(x, t)), c = std::cos(m.arg(x, t)), a = m.amp * m.g(t);
+      J.v += a * s;
+      J.t += m.amp * (m.dg(t) * s - m.omega * m.g(t) * c);
+      for (std::size_t j = 0; j < 3; ++j) {
+        J.g[j] += a * m.k[j] * c;
+        for (std::size_t l = 0; l < 3; ++l) J.H[j][l] -= a * m.k[j] * m.k[l] * s;
+      }
+    }
+    return J;
+  }
   double hess(const Vec3& x, double t, std::size_t j, std::size_t l) const {
     double v = 0;
     for (const auto& m : terms) v -= m.amp * m.g(t) * m.k[j] * m.k[l] * std::sin(m.arg(x, t));
@@ -78,7 +102,9 @@ struct Manufactured {
   Vec3 g{0.0, -9.81, 0.0};       // [m/s^2]
   Vec3 G{0.5, 9.0, -0.3};        // mean pressure gradient [Pa/m]
   Field eps, md[3], p;
-  Manufactured() {
+  /// moving = false: c = 0, eps depends on x only (still variable in space), for the time order.
+  explicit Manufactured(bool moving = true) {
+    if (!moving) c = {0.0, 0.0, 0.0};
     const double kx = 2 * kPi / L[0], ky = 2 * kPi / L[1], kz = 2 * kPi / L[2], W = 2 * kPi / 0.5;
     auto travel = [&](Vec3 k, double ph, double a) {
       Term t;
@@ -111,24 +137,24 @@ struct Manufactured {
 
   /// S_a at x, t [N/m^3]: the analytic forcing.
   double source(std::size_t a, const Vec3& x, double t) const {
-    const double e = eps.value(x, t), et = eps.dt(x, t);
-    const Vec3 ge = eps.grad(x, t);
+    const Field::Jet E = eps.jet(x, t);
+    const Field::Jet M[3] = {md[0].jet(x, t), md[1].jet(x, t), md[2].jet(x, t)};
+    const double e = E.v, et = E.t;
+    const Vec3& ge = E.g;
     double uu[3], du[3][3], m[3];  // u_i, d_j u_i, (eps u)_i
     for (std::size_t i = 0; i < 3; ++i) {
-      const double q = md[i].value(x, t) / e;
+      const double q = M[i].v / e;
       uu[i] = c[i] + q;
       m[i] = e * uu[i];
-      const Vec3 gm = md[i].grad(x, t);
-      for (std::size_t j = 0; j < 3; ++j) du[i][j] = (gm[j] - q * ge[j]) / e;  // quotient rule
+      for (std::size_t j = 0; j < 3; ++j) du[i][j] = (M[i].g[j] - q * ge[j]) / e;  // quotient rule
     }
     // d_l d_j u_i by differentiating eps q = m_d twice
     auto ddu = [&](std::size_t i, std::size_t j, std::size_t l) {
       const double q = uu[i] - c[i];
-      return (md[i].hess(x, t, j, l) - du[i][l] * ge[j] - q * eps.hess(x, t, j, l) - du[i][j] * ge[l]) / e;
+      return (M[i].H[j][l] - du[i][l] * ge[j] - q * E.H[j][l] - du[i][j] * ge[l]) / e;
     };
-    const double dmd_t = md[a].dt(x, t);
-    const double dm_t = c[a] * et + dmd_t;  // d(eps u_a)/dt
-    double adv = -et * uu[a];               // div(eps u) u_a = -eps_t u_a
+    const double dm_t = c[a] * et + M[a].t;  // d(eps u_a)/dt
+    double adv = -et * uu[a];                // div(eps u) u_a = -eps_t u_a
     for (std::size_t j = 0; j < 3; ++j) adv += m[j] * du[a][j];
     const double D = du[0][0] + du[1][1] + du[2][2];
     double dD = 0;
@@ -167,6 +193,7 @@ struct Manufactured {
 struct RunResult {
   double u_rms_error = 0, u_max_error = 0, p_rms_error = 0, continuity = 0;
   int iterations = 0;
+  FaceField u;  // final face velocities
 };
 
 /// Runs the manufactured problem on (N, 2N, N) cells to t_end with n_steps equal steps.
@@ -225,6 +252,7 @@ RunResult run(const Manufactured& m, int N, TimeScheme scheme, double t_end, int
       sm = std::max(sm, std::abs(e));
       ++cnt;
     }
+  for (int a = 0; a < 3; ++a) r.u[static_cast<std::size_t>(a)] = s.velocity(a);
   r.u_rms_error = std::sqrt(se / static_cast<double>(cnt));
   r.u_max_error = sm;
   double pe = 0;
@@ -303,6 +331,43 @@ COHBENCH_VERIFICATION_CASE(V_GAS_001, "V-GAS-001", "gas solver, manufactured var
       r.add(check_order("Euler: observed order of u, finest pair, dt ~ h", order_u, 1.0, kEulerOrderTol,
                         "first-order time error dominates when dt ~ h"));
     }
+  }
+  // 3. Time order alone: fixed grid, dt halved; Richardson differences |u_dt - u_dt/2| (RMS over
+  //    faces) remove the spatial error, so their ratio gives the time order.
+  const int n_time = 16;
+  const Manufactured m_static(false);
+  for (auto [scheme, moving] : {std::pair{TimeScheme::Heun, false}, std::pair{TimeScheme::Heun, true},
+                                std::pair{TimeScheme::Euler, false}}) {
+    const Manufactured& mm = moving ? m : m_static;
+    const std::string label = std::string(to_string(scheme)) + (moving ? "-moving-eps" : "-static-eps");
+    std::vector<FaceField> sol;
+    std::vector<int> steps_l;
+    const int max_steps = ctx.depth == Depth::Quick ? 32 : 64;  // --quick: two Richardson differences, one order
+    for (int steps = 8; steps <= max_steps; steps *= 2) {
+      double ratio = 0;
+      sol.push_back(run(mm, n_time, scheme, t_end, steps, ratio).u);
+      steps_l.push_back(steps);
+      if (scheme == TimeScheme::Heun) worst_ratio = std::max(worst_ratio, ratio);
+    }
+    double prev = 0, order = 0;
+    for (std::size_t l = 0; l + 1 < sol.size(); ++l) {
+      double se = 0;
+      std::size_t cnt = 0;
+      for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t c = 0; c < sol[l][a].size(); ++c, ++cnt) se += std::pow(sol[l][a][c] - sol[l + 1][a][c], 2);
+      const double d = std::sqrt(se / static_cast<double>(cnt));
+      order = l > 0 ? std::log2(prev / d) : 0.0;
+      t.add_text_row({"time(N=16)", label, std::to_string(n_time), format_number(m.L[0] / n_time),
+                      format_number(t_end / steps_l[l]), format_number(d), "", l > 0 ? format_number(order) : "", "", "",
+                      "", ""});
+      prev = d;
+    }
+    const bool second = scheme == TimeScheme::Heun && !moving;
+    r.add(check_order(label + ": observed time order (Richardson, N = 16, finest pair)", order, second ? 2.0 : 1.0,
+                      kTimeOrderTol,
+                      second ? "SSP-RK2 with a projection per stage, time-independent constraint"
+                      : scheme == TimeScheme::Heun ? "backward-Euler continuity: the secant rate at t^{n+1/2} imposed at t^{n+1}"
+                                                   : "explicit Euler"));
   }
   r.add(check_le("continuity residual max |r + div(eps_f u)| after every step", worst_cont, kContinuityTol,
                  "projection solved to CG relative residual 1e-12"));
