@@ -40,7 +40,7 @@ std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered, TimeSc
   p.preconditioner = pc;
   p.scheme = scheme;
   p.pressure_tolerance = tol;
-  auto sp = std::make_unique<GasSolver>(spec, p);  // not movable: its Poisson solver refers to its grid
+  auto sp = std::make_unique<GasSolver>(spec, p);
   GasSolver& s = *sp;
   const std::size_t n = s.grid().size();
   std::mt19937_64 rng(42);

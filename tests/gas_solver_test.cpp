@@ -317,6 +317,13 @@ TEST(GasState, RoundTripThroughTextIsBitExact) {
   }
   EXPECT_EQ(std::memcmp(b.pressure().data(), ref->pressure().data(), b.pressure().size() * sizeof(double)), 0);
   EXPECT_EQ(b.state().dump(), ref->state().dump());
+  // a moved-from solver's state lives on in the new one, which keeps stepping identically
+  GasSolver moved(std::move(b));
+  GasSolver ref2(small_grid(), p);
+  ref2.restore(moved.state());
+  moved.step(2e-6);
+  ref2.step(2e-6);
+  EXPECT_EQ(moved.state().dump(), ref2.state().dump());
   // a state from another grid is refused
   GasSolver other(GridSpec{{2e-3, 5e-3, 1.5e-3}, {6, 10, 6}}, p);
   EXPECT_THROW(other.restore(Json::parse(text)), InvalidParameter);

@@ -64,7 +64,8 @@ const GasParams& validated(const GasParams& p) {
 GasSolver::GasSolver(const GridSpec& grid, const GasParams& params)
     : grid_(grid),
       params_(validated(params)),
-      poisson_(grid_, params_.preconditioner, params_.pressure_tolerance, params_.pressure_max_iterations) {
+      poisson_(std::make_unique<PressurePoisson>(grid_, params_.preconditioner, params_.pressure_tolerance,
+                                                 params_.pressure_max_iterations)) {
   const std::size_t n = grid_.size();
   eps_.assign(n, 1.0);
   rate_.assign(n, 0.0);
@@ -249,7 +250,7 @@ PoissonStats GasSolver::project(FaceField& u, double dt, std::vector<double>& ph
     }
     work_[c] = rho / dt * (d + rate_[c]);
   }
-  const PoissonStats st = poisson_.solve(work_, phi);
+  const PoissonStats st = poisson_->solve(work_, phi);
   for (int a = 0; a < 3; ++a) {
     const auto sa = static_cast<std::size_t>(a);
     const double k = dt / (rho * grid_.h(a));
@@ -280,7 +281,7 @@ StepStats GasSolver::step(double dt) {
                              format_number(eps_new_[c]) + " (dt = " + format_number(dt) + " s): must be in (0, 1]");
   }
   face_fractions(eps_new_, eps_f_new_);
-  poisson_.update(eps_f_new_);
+  poisson_->update(eps_f_new_);
   auto record = [&](const PoissonStats& ps) {
     st.pressure_iterations += ps.iterations;
     st.pressure_residual = std::max(st.pressure_residual, ps.relative_residual);

@@ -42,6 +42,7 @@
 #pragma once
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,7 @@ struct AdvanceStats {
 class GasSolver {
  public:
   /// Gas at rest, eps_g = 1, d eps/dt = 0, S = 0, p' = 0, t = 0. Validates both arguments.
+  /// Movable, not copyable (use state()/restore() to duplicate a solver).
   GasSolver(const GridSpec& grid, const GasParams& params);
 
   const PeriodicGrid& grid() const { return grid_; }
@@ -179,7 +181,7 @@ class GasSolver {
 
   PeriodicGrid grid_;
   GasParams params_;
-  PressurePoisson poisson_;
+  std::unique_ptr<PressurePoisson> poisson_;  // on the heap, so that GasSolver is movable
   double time_s_ = 0;
   long steps_ = 0;
   std::vector<double> eps_, rate_, p_, phi1_, phi2_;

@@ -85,6 +85,8 @@ class PressurePoisson {
   ~PressurePoisson();
   PressurePoisson(const PressurePoisson&) = delete;
   PressurePoisson& operator=(const PressurePoisson&) = delete;
+  PressurePoisson(PressurePoisson&&) = delete;
+  PressurePoisson& operator=(PressurePoisson&&) = delete;
 
   /// Sets the face coefficients eps_f (one array per axis, grid.size() values, each in (0, 1])
   /// and refactors the preconditioner.
@@ -100,7 +102,7 @@ class PressurePoisson {
 
  private:
   using SpMat = Eigen::SparseMatrix<double>;
-  const PeriodicGrid& grid_;
+  PeriodicGrid grid_;  ///< own copy: the FFT preconditioner points at it, so this object is not movable
   Preconditioner pc_;
   double tolerance_;
   int max_iterations_;
