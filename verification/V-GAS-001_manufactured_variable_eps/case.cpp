@@ -8,8 +8,8 @@
 // analytically (quotient rule on u = c + m_d/eps) and re-derived independently by nested central
 // differences of the manufactured fields.
 // Grid sequence (N, 2N, N) cells on a 1 x 2 x 1 m box, dt proportional to h: Heun (SSP-RK2) must
-// converge at order 2 in the velocity (space and time both second order), Euler at order 1 (the
-// time error limits it). A fixed-grid dt sequence (Richardson differences) gives the time orders
+// converge at order 2 in the velocity (the second-order spatial error dominates), Euler at order 1
+// (its time error limits it). A fixed-grid dt sequence (Richardson differences) gives the time orders
 // alone: Heun 2 for a static eps(x) (c = 0); 1 for the moving eps, because the discrete Eq. (30),
 // (eps^{n+1} - eps^n)/dt + div(eps^{n+1} u^{n+1}) = 0, is a backward-Euler form: it imposes the
 // secant rate (the rate at t^{n+1/2}) at t^{n+1}, an O(dt) error in the divergent part of u.
@@ -31,7 +31,7 @@ using namespace cohbench::verify;
 using namespace cohbench::gas;
 
 namespace {
-constexpr double kMinSpaceTimeOrder = 1.8;  // second-order space and time; asymptotic pair
+constexpr double kMinSpaceTimeOrder = 1.8;  // second-order space dominates (Heun's time error is 20x smaller at N = 16)
 constexpr double kEulerOrderTol = 0.15;     // first order in time dominates with dt ~ h
 constexpr double kTimeOrderTol = 0.2;       // Richardson differences at dt/h = 0.1 ... 0.0125 (pre-asymptotic at the coarse end)
 constexpr double kDerivTol = 1e-6;          // nested central differences, h = 1e-4: O(h^2 k^4) ~ 1e-7 relative
@@ -325,7 +325,7 @@ COHBENCH_VERIFICATION_CASE(V_GAS_001, "V-GAS-001", "gas solver, manufactured var
     }
     if (scheme == TimeScheme::Heun) {
       r.add(check_ge("Heun: observed order of u (RMS over faces), finest pair, dt ~ h", order_u, kMinSpaceTimeOrder,
-                     "central second-order space and SSP-RK2 time"));
+                     "central second-order space; Heun's time error is small here"));
       r.notes.push_back("Heun: observed pressure order (finest pair) " + format_number(order_p));
     } else {
       r.add(check_order("Euler: observed order of u, finest pair, dt ~ h", order_u, 1.0, kEulerOrderTol,
