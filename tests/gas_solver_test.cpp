@@ -143,7 +143,7 @@ TEST(GasPoisson, SolvesTheSingularPeriodicProblemWithZeroMean) {
       ef[static_cast<std::size_t>(a)][c] = 0.5 * (rf.eps[c] + rf.eps[g.minus(c, a)]);
   }
   std::vector<double> b = rf.rate;  // zero-mean right-hand side
-  for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::IncompleteCholesky}) {
+  for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::IncompleteCholesky, Preconditioner::Fft}) {
     PressurePoisson pp(g, pc, 1e-12, 1000);
     pp.update(ef);
     std::vector<double> phi(g.size(), 0.0), Lphi;
@@ -162,9 +162,28 @@ TEST(GasPoisson, SolvesTheSingularPeriodicProblemWithZeroMean) {
   }
 }
 
+TEST(GasPoisson, FftPreconditionerIsTheExactInverseAtUniformEps) {
+  const PeriodicGrid g(small_grid());
+  FaceField ef;
+  for (auto& f : ef) f.assign(g.size(), 0.7);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<double> b(g.size());
+  double mean = 0;
+  for (double& v : b) mean += (v = U(rng));
+  for (double& v : b) v -= mean / static_cast<double>(g.size());
+  PressurePoisson pp(g, Preconditioner::Fft, 1e-12, 1000);
+  pp.update(ef);
+  std::vector<double> phi(g.size(), 0.0), Lphi;
+  const PoissonStats st = pp.solve(b, phi);
+  EXPECT_EQ(st.iterations, 0);  // Eigen counts the iterations before the converged one
+  pp.apply(phi, Lphi);
+  for (std::size_t c = 0; c < g.size(); ++c) EXPECT_NEAR(Lphi[c], b[c], 1e-9);
+}
+
 TEST(GasProjection, StepSatisfiesVariableEpsContinuityToSolverTolerance) {
   for (TimeScheme scheme : {TimeScheme::Euler, TimeScheme::Heun})
-    for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::IncompleteCholesky}) {
+    for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::IncompleteCholesky, Preconditioner::Fft}) {
       GasParams p;
       p.scheme = scheme;
       p.preconditioner = pc;
