@@ -72,7 +72,8 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
                  "every pair i <= j <= S, with bootstrap confidence intervals over replicates. Censored cells (no\n"
                  "collision, no agglomeration, all stuck, no breakage, all broke) report a one-sided bound and a flag.\n"
                  "Writes DIR/continuum_inputs.csv (the table the continuum riser reads), DIR/extract.json and\n"
-                 "DIR/figure3.gp (+ figure3.png when gnuplot is installed). Settings: scene keys extraction.*\n"
+                 "DIR/figure3.gp (+ figure3.png when gnuplot is installed), and figure3_paper.gp/.png in the paper's\n"
+                 "layout (x = larger size, marker = partner size). Settings: scene keys extraction.*\n"
                  "(`cohbench scene show` lists them). --quick uses 200 bootstrap resamples. See\n"
                  "docs/theory-extraction.md.",
                  f, kOptAll);
@@ -109,14 +110,19 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
   Json j = extraction::to_json(x);
   write_file_atomic(out / "extract.json", j.dump(2) + "\n");
   write_file_atomic(out / "figure3.gp", extraction::figure3_gnuplot("continuum_inputs.csv", "figure3.png"));
-  bool plotted = false;
+  write_file_atomic(out / "figure3_paper.gp",
+                    extraction::figure3_paper_gnuplot("continuum_inputs.csv", "figure3_paper.png", x.sizes));
+  bool plotted = false, plotted_paper = false;
   if (!no_plot && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     const std::string cmd = "cd '" + out.string() + "' && gnuplot figure3.gp >/dev/null 2>&1";
     plotted = std::system(cmd.c_str()) == 0;
+    const std::string cmd2 = "cd '" + out.string() + "' && gnuplot figure3_paper.gp >/dev/null 2>&1";
+    plotted_paper = std::system(cmd2.c_str()) == 0;
   }
   j["files"] = Json::array({(out / "continuum_inputs.csv").string(), (out / "extract.json").string(),
-                            (out / "figure3.gp").string()});
+                            (out / "figure3.gp").string(), (out / "figure3_paper.gp").string()});
   if (plotted) j["files"].push_back((out / "figure3.png").string());
+  if (plotted_paper) j["files"].push_back((out / "figure3_paper.png").string());
 
   if (f.json) {
     print_json(j);

@@ -161,6 +161,7 @@ void EventTracker::decide(std::uint64_t id, double t, DecidedBy how) {
 void EventTracker::observe(double t, const Agglomerates& agg,
                            const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bonds) {
   const std::size_t n = agg.component.size();
+  last_onsets_.clear();
   if (!have_prev_) {
     have_prev_ = true;
     episodes_of_.assign(n, {});
@@ -188,6 +189,8 @@ void EventTracker::observe(double t, const Agglomerates& agg,
     touched_list_.clear();
     // 1. Bond changes since the previous sample (both lists sorted by (p, q)).
     std::vector<std::pair<std::uint32_t, std::uint32_t>> onset;  // body pairs (X < Y)
+    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, std::uint32_t>>>
+        onset_bond;  // ((X, Y), (p, q)): every new bond between distinct bodies
     std::size_t a = 0, b = 0;
     auto touch = [&](std::uint32_t p) {
       if (!touched_[p]) touched_list_.push_back(p);
@@ -209,6 +212,7 @@ void EventTracker::observe(double t, const Agglomerates& agg,
         } else {
           ++counts_.bond_onsets_between_bodies;
           onset.emplace_back(std::min(x, y), std::max(x, y));
+          onset_bond.push_back({{std::min(x, y), std::max(x, y)}, {p, q}});
         }
       } else if (a == bonds.size() || prev_bonds_[b] < bonds[a]) {  // broken bond
         mark(prev_bonds_[b++]);
@@ -219,6 +223,7 @@ void EventTracker::observe(double t, const Agglomerates& agg,
     }
     std::sort(onset.begin(), onset.end());
     onset.erase(std::unique(onset.begin(), onset.end()), onset.end());
+    std::sort(onset_bond.begin(), onset_bond.end());
     // Bodies of this sample's onsets, with the number of onsets each takes part in.
     std::vector<std::pair<std::uint32_t, int>> bodies;
     for (const auto& [x, y] : onset) {
@@ -276,6 +281,15 @@ void EventTracker::observe(double t, const Agglomerates& agg,
       e.multibody = onsets_of(x) > 1 || onsets_of(y) > 1;
       ++counts_.collisions_started;
       if (e.multibody) ++counts_.multibody_collisions;
+      {  // the first new bond (in bond order) of this body pair
+        const auto it = std::lower_bound(onset_bond.begin(), onset_bond.end(), std::make_pair(std::make_pair(x, y), std::make_pair(0u, 0u)));
+        OnsetBond ob;
+        ob.p = it->second.first;
+        ob.q = it->second.second;
+        ob.size_i = static_cast<int>(e.a.size());
+        ob.size_j = static_cast<int>(e.b.size());
+        last_onsets_.push_back(ob);
+      }
       const auto id = next_id_++;
       episodes_.emplace(id, std::move(e));
       link(id);

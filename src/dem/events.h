@@ -80,6 +80,12 @@ struct EpisodeRecord {
   bool overlapped = false;     ///< a third body touched it before τ_decide (END (b) not applied)
 };
 
+/// The first new bond of a collision started at the last sample (for impact-speed statistics).
+struct OnsetBond {
+  std::uint32_t p = 0, q = 0;  ///< the bonded particles (p < q)
+  int size_i = 0, size_j = 0;  ///< the collision's body sizes (i <= j)
+};
+
 /// A split of an agglomerate with no collision in progress.
 struct RestructuringRecord {
   double t_s = 0;
@@ -112,6 +118,8 @@ class EventTracker {
   std::vector<RestructuringRecord> take_restructurings();
 
   std::size_t open_episodes() const { return episodes_.size(); }  ///< collisions pending
+  /// Collisions started at the last observe(), one bond each (valid until the next call).
+  const std::vector<OnsetBond>& last_onsets() const { return last_onsets_; }
   const EventCounts& counts() const { return counts_; }
   const EventParams& params() const { return params_; }
 
@@ -153,6 +161,7 @@ class EventTracker {
   EventCounts counts_;
   std::vector<EpisodeRecord> closed_;
   std::vector<RestructuringRecord> restructurings_;
+  std::vector<OnsetBond> last_onsets_;
   // per-sample scratch
   std::vector<std::uint32_t> adj_start_, adj_;
   bool adj_valid_ = false;

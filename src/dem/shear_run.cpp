@@ -213,11 +213,12 @@ class ShearRun {
     const bool averaged = samples_ % plan_.temperature_every == 0;
     const bool row_now = samples_ % plan_.output_every == 0;
     const bool snap_now = plan_.snapshot_every > 0 && samples_ % plan_.snapshot_every == 0;
+    bool singlet_onset = false;
+    for (const auto& o : tracker_.last_onsets()) singlet_onset = singlet_onset || (o.size_i == 1 && o.size_j == 1);
+    if (averaged || row_now || snap_now || singlet_onset) take_kinematics(sys_, s);
+    if (singlet_onset && samples_ > 0) record_impact_speeds(s);
     Temperatures temps;
-    if (averaged || row_now || snap_now) {
-      take_kinematics(sys_, s);
-      temps = measure_temperatures(s, agg, plan_.max_size);
-    }
+    if (averaged || row_now || snap_now) temps = measure_temperatures(s, agg, plan_.max_size);
     // The t = 0 sample only initialises the partition; statistics start with the first K steps.
     if (samples_ > 0) {
       if (averaged)
@@ -273,6 +274,21 @@ class ShearRun {
       }
     }
     ++samples_;
+  }
+
+  // Normal approach speed of each singlet-singlet collision at its first sample: v_n = -(v_p - v_q'
+  // ) . n, q' the minimum image of q (its velocity gains shift_y γ̇ L in x), n = (r_p - r_q')/|..|.
+  void record_impact_speeds(const Snapshot& s) {
+    for (const auto& o : tracker_.last_onsets()) {
+      if (o.size_i != 1 || o.size_j != 1) continue;
+      int shift = 0;
+      const auto d = minimum_image(s.position_m[o.p], s.position_m[o.q], s.box_length_m, s.offset_m, shift);
+      const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const auto& vp = s.velocity_m_s[o.p];
+      const auto& vq = s.velocity_m_s[o.q];
+      const double rv[3] = {vp[0] - vq[0] - shift * s.shear_rate_s * s.box_length_m, vp[1] - vq[1], vp[2] - vq[2]};
+      stats_.add_impact_speed_11(s.time_s, -(rv[0] * d[0] + rv[1] * d[1] + rv[2] * d[2]) / r);
+    }
   }
 
   // snapshots/snapshots.pvd: every snap_*.vtp in the folder (a resumed run's earlier ones too),

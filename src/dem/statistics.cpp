@@ -30,6 +30,7 @@ ShearStatistics::ShearStatistics(int max_size, std::size_t particles, double box
     iv.sum_theta_imposed_size.assign(S_, 0.0);
     iv.agg_samples_size.assign(S_, 0);
     iv.daughters.fragment_counts.assign(S_, 0);
+    iv.impact_11.assign(kImpactBins, 0);
     iv_.push_back(std::move(iv));
   }
   block_sum_theta_.assign(blocks_, 0.0);
@@ -121,6 +122,19 @@ void ShearStatistics::add_sample(double t, const Temperatures& temps, const Aggl
 
 void ShearStatistics::add_exposure(double t) { ++iv_[interval_of(t)].samples; }
 
+void ShearStatistics::add_impact_speed_11(double t, double vn) {
+  Interval& iv = iv_[interval_of(t)];
+  if (!(vn >= 0)) {
+    ++iv.impact_receding;  // (already parting at its first sample: a grazing touch)
+    return;
+  }
+  const auto b = static_cast<std::size_t>(vn / kImpactBinWidth_m_s);
+  if (b >= iv.impact_11.size())
+    ++iv.impact_above;
+  else
+    ++iv.impact_11[b];
+}
+
 void ShearStatistics::add_episode(const EpisodeRecord& e) {
   Interval& iv = iv_[interval_of(e.t_start_s)];
   if (e.size_j > S_) {
@@ -189,6 +203,8 @@ Json ShearStatistics::intervals_json() const {
     j["pairs"] = pairs;
     j["episodes_above_S"] = iv.episodes_above_S;
     j["restructuring_breakages"] = iv.restructurings;
+    j["impact_speed_11"] = Json{{"bin_width_m_s", kImpactBinWidth_m_s}, {"counts", iv.impact_11},
+                                {"above_range", iv.impact_above}, {"receding", iv.impact_receding}};
     if (per_interval_daughters_) {
       j["fraction_particles_above_S"] = iv.temp_samples ? iv.sum_fraction_above / n : 0.0;
       j["daughters"] = iv.daughters.json();
@@ -263,7 +279,9 @@ Json ShearStatistics::state() const {
                        {"sum_theta_size", iv.sum_theta_size}, {"sum_T_size", iv.sum_T_size},
                        {"agg_samples_size", iv.agg_samples_size}, {"pairs", pairs},
                        {"episodes_above_S", iv.episodes_above_S}, {"restructurings", iv.restructurings},
-                       {"sum_fraction_above", iv.sum_fraction_above}, {"daughters", iv.daughters.state()}});
+                       {"sum_fraction_above", iv.sum_fraction_above}, {"daughters", iv.daughters.state()},
+                       {"impact_11", iv.impact_11}, {"impact_above", iv.impact_above},
+                       {"impact_receding", iv.impact_receding}});
   }
   j["per_interval_daughters"] = per_interval_daughters_;
   j["intervals"] = ivs;
@@ -308,6 +326,9 @@ void ShearStatistics::restore(const Json& j) {
       iv.pairs[{p[0].get<int>(), p[1].get<int>()}] = pc;
     }
     iv.episodes_above_S = s.at("episodes_above_S").get<std::uint64_t>();
+    iv.impact_11 = s.at("impact_11").get<std::vector<std::uint64_t>>();
+    iv.impact_above = s.at("impact_above").get<std::uint64_t>();
+    iv.impact_receding = s.at("impact_receding").get<std::uint64_t>();
     iv.restructurings = s.at("restructurings").get<std::uint64_t>();
     // Checkpoints written before the per-interval daughters existed carry none: the run's
     // per-interval figures would then miss its first part, so they are not written at all.

@@ -80,6 +80,11 @@ class ShearStatistics {
   /// shear.temperature_sample_every-th sample: consecutive samples, t_c/10 apart, are redundant).
   void add_exposure(double t_s);
   void add_episode(const EpisodeRecord& e);
+  /// The normal approach speed v_n [m/s] (> 0 approaching) of a singlet-singlet collision at its
+  /// first sample, started at t [s]: the DEM's impact-speed distribution, against Eq. (26).
+  void add_impact_speed_11(double t_s, double v_n_m_s);
+  static constexpr double kImpactBinWidth_m_s = 1e-3;  ///< histogram bin [m/s]
+  static constexpr int kImpactBins = 400;              ///< bins over [0, 0.4) m/s
   void add_restructuring(const RestructuringRecord& r);
 
   /// The "intervals" array, "daughters" object and the other keys of docs/shear-statistics.md.
@@ -114,6 +119,8 @@ class ShearStatistics {
     std::uint64_t restructurings = 0;
     double sum_fraction_above = 0;  // Σ over samples of (particles in bodies > S) / N
     Daughters daughters;            // collision breakages that started in the interval
+    std::vector<std::uint64_t> impact_11;  // v_n histogram of (1,1) collisions (kImpactBins)
+    std::uint64_t impact_above = 0, impact_receding = 0;
   };
   int interval_of(double t) const;
   WindowMean window(int which) const;

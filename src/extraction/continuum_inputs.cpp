@@ -850,4 +850,48 @@ std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
   return s;
 }
 
+std::string figure3_paper_gnuplot(const std::string& csv, const std::string& png, int sizes) {
+  // The paper's layout of Figure 3: x = the larger agglomerate size j (i <= j), one marker and
+  // colour per partner size i, so the trends Sec. 3.1 discusses (v_a,crit of singlet-agglomerate
+  // pairs rising with j, of agglomerate pairs falling) read off directly. Columns as above.
+  std::string s;
+  s += "# Figure 3 of Kellogg et al. 2023 in the paper's layout (cohbench extract): x = larger size j,\n";
+  s += "# marker = partner size i; censored cells as open triangles (down: upper bound, up: lower bound)\n";
+  s += "set terminal pngcairo size 1500,480 font ',10'\n";
+  s += "set output '" + png + "'\n";
+  s += "set datafile separator ','\nset datafile commentschars '#'\nset key top left\n";
+  s += "ok(c) = strcol(c) eq 'none'\nbound(c) = strcol(c) eq 'upper_bound' || strcol(c) eq 'lower_bound'\n";
+  s += "set multiplot layout 1,3\nset grid y\nset xrange [0.5:" + std::to_string(sizes) + ".5]\nset xtics 1\n";
+  s += "set xlabel 'larger agglomerate size j'\n";
+  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  const int points[] = {7, 5, 9, 13, 11, 15, 4, 6};
+  auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale, bool log) {
+    const std::string v = "($" + std::to_string(c) + "*" + format_number(scale) + ")";
+    const std::string l = "($" + std::to_string(c + 1) + "*" + format_number(scale) + ")";
+    const std::string h = "(strcol(" + std::to_string(c + 2) + ") eq 'inf' ? " + v + " : $" + std::to_string(c + 2) +
+                          "*" + format_number(scale) + ")";
+    const std::string fl = std::to_string(cflag);
+    s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
+    s += log ? "set logscale y\n" : "unset logscale y\n";
+    s += "plot ";
+    for (int i = 1; i <= sizes; ++i) {
+      const std::string x = "($2 + " + format_number(0.08 * (i - 0.5 * (sizes + 1))) + ")";
+      const std::string sel = "$1 == " + std::to_string(i) + " && ";
+      const std::string col = std::string(colours[(i - 1) % 8]);
+      if (i > 1) s += ", \\\n     ";
+      s += "'" + csv + "' skip 1 using " + x + ":(" + sel + "ok(" + fl + ") ? " + v + " : NaN):(" + l + "):(" + h +
+           ") with yerrorbars pt " + std::to_string(points[(i - 1) % 8]) + " lc rgb '" + col + "' title 'partner size " +
+           std::to_string(i) + "', \\\n     '' skip 1 using " + x + ":(" + sel + "bound(" + fl + ") ? " + v +
+           " : NaN) with points pt " + std::to_string(points[(i - 1) % 8] - 1) + " ps 1.3 lc rgb '" + col +
+           "' notitle";
+    }
+    s += "\n";
+  };
+  panel("(a) v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0, true);
+  panel("(b) v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0, false);
+  panel("(c) d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6, true);  // (log: zero-count bounds are large)
+  s += "unset multiplot\n";
+  return s;
+}
+
 }  // namespace cohbench::extraction

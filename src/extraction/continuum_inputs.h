@@ -146,6 +146,9 @@ Json to_json(const ContinuumInputs& x);
 /// bars; censored cells drawn as bound markers) reading `csv_name` in the working directory and
 /// writing `png_name`.  [Kellogg2023, Fig. 3]
 std::string figure3_gnuplot(const std::string& csv_name, const std::string& png_name);
+/// The same data in the paper's layout: x = the larger size j, marker and colour = partner size i
+/// (1..sizes); censored cells as open markers.
+std::string figure3_paper_gnuplot(const std::string& csv_name, const std::string& png_name, int sizes);
 
 // ---- building blocks (exposed for tests and verification) ------------------------------------
 
