@@ -123,6 +123,45 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
                             (out / "figure3.gp").string(), (out / "figure3_paper.gp").string()});
   if (plotted) j["files"].push_back((out / "figure3.png").string());
   if (plotted_paper) j["files"].push_back((out / "figure3_paper.png").string());
+  // Singlet-singlet impact speeds against Eq. (26), when the runs recorded them.
+  const auto impacts = extraction::impact_speed_comparison(reps, params.discard_intervals);
+  if (!impacts.empty()) {
+    Table t;
+    t.stamp_provenance(generator);
+    t.add_column("shear_rate_1_s", "1/s");
+    t.add_column("v_n_m_s", "m/s");
+    t.add_column("dem_pdf_s_m", "s/m");
+    t.add_column("eq26_pdf_s_m", "s/m");
+    Json arr = Json::array();
+    std::string gp = "set terminal pngcairo size 900,500 font ',10'\nset output 'impact_speeds.png'\n"
+                     "set datafile separator ','\nset datafile commentschars '#'\n"
+                     "set xlabel 'normal impact speed v_n [m/s]'\nset ylabel 'f(v_n) [s/m]'\n"
+                     "set title 'singlet-singlet impact speeds: DEM (points) vs Eq. 26 at the measured {/Symbol q}_1 (lines)'\n"
+                     "plot ";
+    int k = 0;
+    for (const auto& c : impacts) {
+      for (std::size_t b = 0; b < c.dem_pdf_s_m.size(); ++b)
+        t.add_row({c.shear_rate_1_s, (static_cast<double>(b) + 0.5) * c.bin_m_s, c.dem_pdf_s_m[b], c.eq26_pdf_s_m[b]});
+      arr.push_back(Json{{"shear_rate_1_s", c.shear_rate_1_s}, {"collisions", c.collisions},
+                         {"theta_1_m2_s2", c.theta_1_m2_s2}, {"sigma_m_s", c.sigma_m_s},
+                         {"dem_mean_m_s", c.dem_mean_m_s}, {"eq26_mean_m_s", c.eq26_mean_m_s},
+                         {"mean_ratio", c.dem_mean_m_s / c.eq26_mean_m_s}});
+      const std::string sel = "($1 == " + format_number(c.shear_rate_1_s) + " ? ";
+      if (k++ > 0) gp += ", \\\n     ";
+      gp += "'impact_speeds.csv' skip 1 using 2:" + sel + "$3 : NaN) with points pt 7 ps 0.5 lc " + std::to_string(k) +
+            " title 'DEM " + format_number(c.shear_rate_1_s) + " 1/s', '' skip 1 using 2:" + sel +
+            "$4 : NaN) with lines lw 2 lc " + std::to_string(k) + " title 'Eq. 26'";
+    }
+    gp += "\n";
+    t.write(out / "impact_speeds.csv");
+    write_file_atomic(out / "impact_speeds.gp", gp);
+    j["impact_speed_11"] = arr;
+    j["files"].push_back((out / "impact_speeds.csv").string());
+    if (!no_plot && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+      const std::string cmd = "cd '" + out.string() + "' && gnuplot impact_speeds.gp >/dev/null 2>&1";
+      if (std::system(cmd.c_str()) == 0) j["files"].push_back((out / "impact_speeds.png").string());
+    }
+  }
 
   if (f.json) {
     print_json(j);

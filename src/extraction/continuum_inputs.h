@@ -146,6 +146,26 @@ Json to_json(const ContinuumInputs& x);
 /// bars; censored cells drawn as bound markers) reading `csv_name` in the working directory and
 /// writing `png_name`.  [Kellogg2023, Fig. 3]
 std::string figure3_gnuplot(const std::string& csv_name, const std::string& png_name);
+/// The DEM's normal impact speeds of singlet-singlet collisions against Eq. (26) at the measured
+/// θ_1, for the intervals of one shear rate pooled over replicates (those with histograms).
+/// f(v_n) = (v_n / σ²) exp(−v_n² / 2σ²), σ² = 3T_1/(m_1 dof_1) × 2 = 2 θ_1 (dof_1 = 3), θ_1 pooled
+/// as the extraction pools it (Σ E n_1 θ_1 / Σ E n_1). [Kellogg2023, Eq. (26)]
+struct ImpactSpeedComparison {
+  double shear_rate_1_s = 0;
+  double collisions = 0;          ///< histogrammed (1,1) collisions
+  double theta_1_m2_s2 = 0, sigma_m_s = 0;
+  double dem_mean_m_s = 0;        ///< mean v_n of the histogram (bin centres)
+  double eq26_mean_m_s = 0;       ///< σ √(π/2)
+  double bin_m_s = 0;
+  std::vector<double> dem_pdf_s_m, eq26_pdf_s_m;  ///< per bin [s/m] (eq26: the bin average)
+  /// Fraction of impacts below v [m/s]: DEM (histogram, linear within a bin) and Eq. (26)
+  /// (1 − exp(−v²/2σ²), the ψ_a of Eq. 18 at v_a,crit = v).
+  double dem_fraction_below(double v_m_s) const;
+  double eq26_fraction_below(double v_m_s) const;
+};
+std::vector<ImpactSpeedComparison> impact_speed_comparison(const std::vector<ReplicateStats>& reps,
+                                                           int discard_intervals = 0);
+
 /// The same data in the paper's layout: x = the larger size j, marker and colour = partner size i
 /// (1..sizes); censored cells as open markers.
 std::string figure3_paper_gnuplot(const std::string& csv_name, const std::string& png_name, int sizes);

@@ -163,6 +163,17 @@ ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin)
       s.daughters = daughter_counts(iv["daughters"], origin, where + "daughters.");
       s.fraction_particles_above_S = fraction(iv, "fraction_particles_above_S", origin, where);
     }
+    if (iv.contains("impact_speed_11") && iv["impact_speed_11"].is_object()) {
+      const Json& h = iv["impact_speed_11"];
+      s.impact_bin_m_s = non_negative(h, "bin_width_m_s", origin, where + "impact_speed_11.");
+      if (!(s.impact_bin_m_s > 0)) fail(origin, where + "impact_speed_11.bin_width_m_s", "must be in (0, inf)");
+      const Json& c = need(h, "counts", origin, where + "impact_speed_11.");
+      if (!c.is_array()) fail(origin, where + "impact_speed_11.counts", "must be an array");
+      for (const auto& x : c) {
+        if (!x.is_number() || !(x.get<double>() >= 0)) fail(origin, where + "impact_speed_11.counts", "must hold counts >= 0");
+        s.impact_11_counts.push_back(x.get<double>());
+      }
+    }
     r.intervals.push_back(std::move(s));
   }
   if (doc.contains("daughters") && doc["daughters"].is_object())

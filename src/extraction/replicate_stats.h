@@ -61,6 +61,10 @@ struct IntervalStats {
   bool has_daughters = false;
   DaughterCounts daughters;
   double fraction_particles_above_S = 0;
+  /// Normal impact speeds of the singlet-singlet collisions that started in the interval: counts
+  /// per bin of width impact_bin_m_s from 0 (empty in runs made before they were recorded).
+  std::vector<double> impact_11_counts;
+  double impact_bin_m_s = 0;
 };
 
 
