@@ -18,6 +18,13 @@ assert len(j["pairs"]) == 15, len(j["pairs"])
 assert j["daughters_scope"] == "all intervals", j["daughters_scope"]
 for k in ["exchange_breakage_fraction", "singlet_only_fraction_without_exchanges"]:
     assert k in j and k + "_ci" in j, k
+# issue 12: the impact-speed comparison with Eq. 26 and Figure 3 in the paper's layout
+imp = j["impact_speed_11"]
+assert len(imp) == 2 and sorted(x["shear_rate_1_s"] for x in imp) == [75.0, 200.0], imp
+for x in imp:
+    assert x["collisions"] > 0 and x["eq26_mean_m_s"] > 0 and 0.5 < x["mean_ratio"] < 2, x
+files = " ".join(j["files"])
+assert "figure3_paper.gp" in files and "impact_speeds.csv" in files, files
 for p in j["pairs"]:
     for k in ["i", "j", "v_a_crit_m_s", "v_a_ci", "v_b_crit_m_s", "v_b_ci", "d_coll_m", "d_ci",
               "collisions", "agglomerations", "breakages", "censored"]:

@@ -37,11 +37,35 @@ s = json.load(open(sys.argv[1]))
 ivs = s["intervals"]
 for k in ["breakages", "singlet_only", "fragments_above_S", "exchanges"]:
     assert sum(iv["daughters"][k] for iv in ivs) == s["daughters"][k], k
-f = sum(iv["fraction_particles_above_S"] * iv["samples"] for iv in ivs) / sum(iv["samples"] for iv in ivs)
+w = [iv["temperature_samples"] for iv in ivs]  # the averages' samples (exposure counts every one)
+f = sum(iv["fraction_particles_above_S"] * k for iv, k in zip(ivs, w)) / sum(w)
 assert abs(f - s["fraction_particles_above_S"]) <= 1e-12 * max(1.0, f), (f, s["fraction_particles_above_S"])
 PY
 then echo "FAIL: per-interval daughters / fraction above S"; fails=$((fails + 1)); fi
 expect_grep "$TMP/a/timeseries.csv" "t_s,shear_rate_1_s,theta_m2_s2,T_J" "time-series header"
+# Issue 12: every onset between distinct bodies is accounted for; the paper's temperature frame;
+# the singlet-singlet impact-speed histogram.
+checks=$((checks + 1))
+if ! python3 - "$TMP/a/stats.json" "$TMP/a.summary" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1])); m = json.load(open(sys.argv[2]))
+a = s["collision_accounting"]
+assert a["balanced"] is True, a
+assert a["collisions_started"] == a["collisions_in_table"] + a["collisions_above_S"] + a["collisions_pending_at_end"], a
+assert a["decided_settled"] + a["decided_next_collision"] + a["decided_max_duration"] == a["collisions_in_table"] + a["collisions_above_S"], a
+assert a["bond_onsets_between_bodies"] >= a["collisions_started"] > 0, a
+assert sum(p["collisions"] for iv in s["intervals"] for p in iv["pairs"]) == a["collisions_in_table"] == s["collisions_total"]
+assert s["temperature_frame"] == "measured_profile" and s["collision_definition"] == "every-onset"
+for iv in s["intervals"]:
+    assert iv["theta_imposed_particle_m2_s2"] >= iv["theta_particle_m2_s2"] * 0.999, iv  # the fit removes more
+    h = iv["impact_speed_11"]
+    assert h["bin_width_m_s"] > 0 and len(h["counts"]) > 0
+assert sum(sum(iv["impact_speed_11"]["counts"]) + iv["impact_speed_11"]["above_range"] + iv["impact_speed_11"]["receding"]
+           for iv in s["intervals"]) > 0
+assert m["collision_accounting"]["balanced"] is True and 0 < m["counted_fraction"] <= 1
+PY
+then echo "FAIL: collision accounting / temperature frame / impact speeds"; fails=$((fails + 1)); fi
+expect_grep "$TMP/a/timeseries.csv" "theta_imposed_m2_s2,drift_x_m_s" "time-series imposed-frame columns"
 # Stopped after the first checkpoint past 3000 steps, then resumed: identical to the uninterrupted run.
 expect_rc 0 "stopped run" -- "$CLI" shear --quick --out "$TMP/b" --seed 7 --json --stop-after-steps 3000
 expect_grep "$TMP/out" '"finished": false' "stopped run reports finished = false"
