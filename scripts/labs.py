@@ -219,6 +219,11 @@ def answers_lab6(w):
     out = []
     d = "labs-out/lab6"
     tabs = {k: table(w, f"{d}/{k}/riser_continuum_sweep.csv") for k in ("sample", "ensemble", "va-hi")}
+    va = {k: num(pair(table(w, f"reference-data/{k}-continuum-inputs.csv"), 1, 1)["v_a_crit_m_s"])
+          for k in ("sample", "full-ensemble")}
+    for k, v in va.items():
+        out.append((f"{k} table: v_a,crit,11 [m/s]", g(v)))
+    out.append(("(v_a,crit,11 sample / full-ensemble)^2", g((va["sample"] / va["full-ensemble"]) ** 2)))
     for eps in (0.0075, 0.0125, 0.02):
         for k, rows in tabs.items():
             r = phi_row(rows, eps)
