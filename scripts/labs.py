@@ -112,6 +112,10 @@ def answers_lab2(w):
     ref = jload(w, f"{d}/adaptive.json")
     out.append(("adaptive (reference) restitution, damped", g(ref["restitution"], 5)))
     out.append(("adaptive contact time / Hertz t_c", g(ref["contact_time_s"] / h["contact_time_s"], 4)))
+    ten = jload(w, f"{d}/adaptive-tensile.json")
+    out.append(("adaptive restitution, damping_force = tensile", g(ten["restitution"], 7)))
+    out.append(("dt at N = 25 steps per contact time [s]",
+                g(jload(w, f"{d}/semi-implicit-euler-25.json")["dt_s"])))
     for integ in ("forward-euler", "semi-implicit-euler", "velocity-verlet"):
         for n in (25, 100, 400):
             c = jload(w, f"{d}/{integ}-{n}.json")
