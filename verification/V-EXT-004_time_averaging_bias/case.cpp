@@ -112,7 +112,10 @@ COHBENCH_VERIFICATION_CASE(V_EXT_004, "V-EXT-004", "extraction: bias of one time
     }
     int m = 0;
     for (const ExtractionParams* p : {&pooled, &per}) {
-      const auto& pr = extract_continuum_inputs(reps, *p).pairs[0];
+      // Keep the result alive: a reference into the temporary's vector dangles after this
+      // statement (heap-use-after-free, found by ASan in ./run-tests' sanitizer stage).
+      const auto inputs = extract_continuum_inputs(reps, *p);
+      const auto& pr = inputs.pairs[0];
       const double v[3] = {pr.v_a_crit_m_s.value / kVa - 1, pr.v_b_crit_m_s.value / kVb - 1, pr.d_coll_m.value / kD - 1};
       for (int c = 0; c < 3; ++c) { s[m][c] += v[c]; q[m][c] += v[c] * v[c]; }
       ++m;
