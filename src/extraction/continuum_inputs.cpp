@@ -819,6 +819,22 @@ Json to_json(const ContinuumInputs& x) {
               {"notes", x.notes}};
 }
 
+namespace {
+// gnuplot expressions of one estimate's value, lower and upper bound (columns c, c+1, c+2 of
+// to_table, times scale; an open-ended upper bound 'inf' is drawn up to the value).
+struct Figure3Columns {
+  std::string v, l, h;
+};
+Figure3Columns figure3_columns(int c, double scale) {
+  const std::string k = format_number(scale);
+  Figure3Columns f;
+  f.v = "($" + std::to_string(c) + "*" + k + ")";
+  f.l = "($" + std::to_string(c + 1) + "*" + k + ")";
+  f.h = "(strcol(" + std::to_string(c + 2) + ") eq 'inf' ? " + f.v + " : $" + std::to_string(c + 2) + "*" + k + ")";
+  return f;
+}
+}  // namespace
+
 std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
   // Columns of to_table: 1 i, 2 j, 3-5 v_a (value lo hi), 6-8 v_b, 9-11 d, 25 v_a_censor,
   // 26 v_b_censor, 27 d_censor.  Censored values are drawn as triangles (down: upper bound, up:
@@ -833,10 +849,7 @@ std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
   s += "ok(c) = strcol(c) eq 'none'\nup(c) = strcol(c) eq 'upper_bound'\nlo(c) = strcol(c) eq 'lower_bound'\n";
   s += "set multiplot layout 1,3\nset xtics rotate by 90\nset grid y\nset offsets 0.5,0.5,0,0\n";
   auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale) {
-    const std::string v = "($" + std::to_string(c) + "*" + format_number(scale) + ")";
-    const std::string l = "($" + std::to_string(c + 1) + "*" + format_number(scale) + ")";
-    const std::string h = "(strcol(" + std::to_string(c + 2) + ") eq 'inf' ? " + v + " : $" + std::to_string(c + 2) +
-                          "*" + format_number(scale) + ")";
+    const auto [v, l, h] = figure3_columns(c, scale);
     const std::string fl = std::to_string(cflag);
     s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
     s += "plot '" + csv + "' skip 1 using 0:(ok(" + fl + ") ? " + v + " : NaN):(" + l + "):(" + h +
@@ -867,10 +880,7 @@ std::string figure3_paper_gnuplot(const std::string& csv, const std::string& png
   const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
   const int points[] = {7, 5, 9, 13, 11, 15, 4, 6};
   auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale, bool log) {
-    const std::string v = "($" + std::to_string(c) + "*" + format_number(scale) + ")";
-    const std::string l = "($" + std::to_string(c + 1) + "*" + format_number(scale) + ")";
-    const std::string h = "(strcol(" + std::to_string(c + 2) + ") eq 'inf' ? " + v + " : $" + std::to_string(c + 2) +
-                          "*" + format_number(scale) + ")";
+    const auto [v, l, h] = figure3_columns(c, scale);
     const std::string fl = std::to_string(cflag);
     s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
     s += log ? "set logscale y\n" : "unset logscale y\n";
