@@ -42,31 +42,38 @@ inline double wrap_coord(double v, double l) {
 
 /// Minimum image of d = r_i - r_j in a Lees-Edwards box; shift_y = +1 when j's image is the
 /// box above (relative velocity gains -gamma_dot L in x), -1 below, 0 otherwise.
-inline void le_minimum_image(double& dx, double& dy, double& dz, double l, double half_l, double offset,
-                             int& shift_y) {
+/// The box policy (DemConfig::box()): edge lengths L_a and half lengths. A cube passes the same
+/// value three times, so the arithmetic is that of the cube code, bit for bit.
+struct Box {
+  double lx, ly, lz, hx, hy, hz;
+  explicit Box(const std::array<double, 3>& l)
+      : lx(l[0]), ly(l[1]), lz(l[2]), hx(0.5 * l[0]), hy(0.5 * l[1]), hz(0.5 * l[2]) {}
+};
+
+inline void le_minimum_image(double& dx, double& dy, double& dz, const Box& b, double offset, int& shift_y) {
   shift_y = 0;
-  if (dy > half_l) {
-    dy -= l;
+  if (dy > b.hy) {
+    dy -= b.ly;
     dx -= offset;
     shift_y = 1;
-  } else if (dy < -half_l) {
-    dy += l;
+  } else if (dy < -b.hy) {
+    dy += b.ly;
     dx += offset;
     shift_y = -1;
   }
-  // Inputs are wrapped into [0, L) and offset in [0, L), so |dx| < 2L and |dz| < L: at most two
-  // shifts, written symmetrically in sign so that d_ji = -d_ij bit for bit (Newton's third law).
-  if (dx > half_l) {
-    dx -= l;
-    if (dx > half_l) dx -= l;
-  } else if (dx < -half_l) {
-    dx += l;
-    if (dx < -half_l) dx += l;
+  // Inputs are wrapped into [0, L) and offset in [0, L_x), so |dx| < 2L_x and |dz| < L_z: at most
+  // two shifts, written symmetrically in sign so that d_ji = -d_ij bit for bit (Newton's third law).
+  if (dx > b.hx) {
+    dx -= b.lx;
+    if (dx > b.hx) dx -= b.lx;
+  } else if (dx < -b.hx) {
+    dx += b.lx;
+    if (dx < -b.hx) dx += b.lx;
   }
-  if (dz > half_l) {
-    dz -= l;
-  } else if (dz < -half_l) {
-    dz += l;
+  if (dz > b.hz) {
+    dz -= b.lz;
+  } else if (dz < -b.hz) {
+    dz += b.lz;
   }
 }
 
@@ -76,8 +83,21 @@ const char* integrator_name(Integrator i) {
   return i == Integrator::SemiImplicitEuler ? "semi-implicit-euler" : "velocity-verlet";
 }
 
+std::array<double, 3> DemConfig::box() const {
+  if (box_lengths_m[0] == 0.0 && box_lengths_m[1] == 0.0 && box_lengths_m[2] == 0.0)
+    return {box_length_m, box_length_m, box_length_m};
+  return box_lengths_m;
+}
+
 void validate(const DemConfig& c) {
-  require_in_range("DemConfig.box_length_m", c.box_length_m, Range::positive(), "m");
+  const bool cube = c.box_lengths_m[0] == 0.0 && c.box_lengths_m[1] == 0.0 && c.box_lengths_m[2] == 0.0;
+  if (cube) {
+    require_in_range("DemConfig.box_length_m", c.box_length_m, Range::positive(), "m");
+  } else {
+    static const char* names[3] = {"DemConfig.box_lengths_m[0]", "DemConfig.box_lengths_m[1]",
+                                   "DemConfig.box_lengths_m[2]"};
+    for (int a = 0; a < 3; ++a) require_in_range(names[a], c.box_lengths_m[a], Range::positive(), "m");
+  }
   require_in_range("DemConfig.dt_s", c.dt_s, Range::positive(), "s");
   require(!c.protocol.empty(), "DemConfig.protocol", "[]", "must hold at least one (rate, duration) step");
   for (std::size_t k = 0; k < c.protocol.size(); ++k) {
@@ -101,18 +121,21 @@ void validate(const DemConfig& c) {
 }
 
 std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
-                                    double box_length_m, double offset_m, int& shift_y) {
+                                    const std::array<double, 3>& box_m, double offset_m, int& shift_y) {
   // General inputs (not necessarily wrapped): reduce y first (it decides the image row), then x, z.
-  const double l = box_length_m, half_l = 0.5 * l;
   double dx = ri[0] - rj[0], dy = ri[1] - rj[1], dz = ri[2] - rj[2];
-  const double ky = std::round(dy / l);
-  dy -= ky * l;
+  const double ky = std::round(dy / box_m[1]);
+  dy -= ky * box_m[1];
   dx -= ky * offset_m;
   shift_y = static_cast<int>(ky);
-  dx -= l * std::round(dx / l);
-  dz -= l * std::round(dz / l);
-  (void)half_l;
+  dx -= box_m[0] * std::round(dx / box_m[0]);
+  dz -= box_m[2] * std::round(dz / box_m[2]);
   return {dx, dy, dz};
+}
+
+std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
+                                    double box_length_m, double offset_m, int& shift_y) {
+  return minimum_image(ri, rj, {box_length_m, box_length_m, box_length_m}, offset_m, shift_y);
 }
 
 std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
@@ -144,7 +167,8 @@ DemSystem::DemSystem(const DemConfig& cfg, std::vector<Particle> particles) : cf
   inv_mass_.resize(n);
   x_.resize(n), y_.resize(n), z_.resize(n);
   vx_.resize(n), vy_.resize(n), vz_.resize(n);
-  const double l = cfg_.box_length_m;
+  const auto box = cfg_.box();
+  lx_ = box[0], ly_ = box[1], lz_ = box[2];
   for (std::size_t i = 0; i < n; ++i) {
     const auto& p = particles[i];
     const std::string who = "particle[" + std::to_string(i) + "] (id " + std::to_string(p.id) + ")";
@@ -167,9 +191,9 @@ DemSystem::DemSystem(const DemConfig& cfg, std::vector<Particle> particles) : cf
   }
   // Wrap into the primary box with the LE rule (offset 0 at t = 0: plain wrap in y).
   for (std::size_t i = 0; i < n; ++i) {
-    x_[i] = wrap_coord(x_[i], l);
-    y_[i] = wrap_coord(y_[i], l);
-    z_[i] = wrap_coord(z_[i], l);
+    x_[i] = wrap_coord(x_[i], lx_);
+    y_[i] = wrap_coord(y_[i], ly_);
+    z_[i] = wrap_coord(z_[i], lz_);
   }
   init_derived();
   build_neighbours();
@@ -220,12 +244,15 @@ void DemSystem::init_derived() {
   }
   skin_ = cfg_.skin_m > 0.0 ? cfg_.skin_m : 0.2 * 2.0 * max_radius_;
   list_cutoff_ = 2.0 * max_radius_ + coh_range_ + skin_;
-  const double l = cfg_.box_length_m;
-  if (!(list_cutoff_ < 0.5 * l))
-    throw InvalidParameter("DemConfig.box_length_m = " + format_number(l) +
+  const double lmin = std::min({lx_, ly_, lz_});
+  if (!(list_cutoff_ < 0.5 * lmin))
+    throw InvalidParameter(std::string(lx_ == ly_ && ly_ == lz_ ? "DemConfig.box_length_m" : "DemConfig.box_lengths_m (shortest)") +
+                           " = " + format_number(lmin) +
                            ": must exceed twice the neighbour cutoff 2 R_max + D_rupture + skin = " +
                            format_number(list_cutoff_) + " m");
-  ncell_ = std::max(1, static_cast<int>(std::floor(l / list_cutoff_)));
+  ncx_ = std::max(1, static_cast<int>(std::floor(lx_ / list_cutoff_)));
+  ncy_ = std::max(1, static_cast<int>(std::floor(ly_ / list_cutoff_)));
+  ncz_ = std::max(1, static_cast<int>(std::floor(lz_ / list_cutoff_)));
 }
 
 int DemSystem::threads() const {
@@ -247,16 +274,19 @@ int DemSystem::threads() const {
 void DemSystem::build_neighbours() {
   const auto t0 = Clock::now();
   const int n = size();
-  const double l = cfg_.box_length_m, half_l = 0.5 * l;
-  const int nc = ncell_;
-  const double cs = l / nc;
-  cell_head_.assign(static_cast<std::size_t>(nc) * nc * nc, -1);
+  const Box box({lx_, ly_, lz_});
+  const int ncx = ncx_, ncy = ncy_, ncz = ncz_;
+  const double csx = lx_ / ncx, csy = ly_ / ncy, csz = lz_ / ncz;
+  cell_head_.assign(static_cast<std::size_t>(ncx) * ncy * ncz, -1);
   cell_next_.assign(n, -1);
-  auto cidx = [nc](int a, int b, int c) { return (static_cast<std::size_t>(a) * nc + b) * nc + c; };
-  auto cell_of = [cs, nc](double v) { return std::min(nc - 1, std::max(0, static_cast<int>(v / cs))); };
+  auto cidx = [ncy, ncz](int a, int b, int c) { return (static_cast<std::size_t>(a) * ncy + b) * ncz + c; };
+  auto cell_of = [](double v, double cs, int nc) { return std::min(nc - 1, std::max(0, static_cast<int>(v / cs))); };
+  auto cell_x = [&](double v) { return cell_of(v, csx, ncx); };
+  auto cell_y = [&](double v) { return cell_of(v, csy, ncy); };
+  auto cell_z = [&](double v) { return cell_of(v, csz, ncz); };
   // Insert in reverse so that each cell's chain is in increasing particle index.
   for (int i = n - 1; i >= 0; --i) {
-    const std::size_t c = cidx(cell_of(x_[i]), cell_of(y_[i]), cell_of(z_[i]));
+    const std::size_t c = cidx(cell_x(x_[i]), cell_y(y_[i]), cell_z(z_[i]));
     cell_next_[i] = cell_head_[c];
     cell_head_[c] = i;
   }
@@ -270,10 +300,10 @@ void DemSystem::build_neighbours() {
   const double off = offset_;
   // Candidate x-cell list of a row, deduplicated (small boxes have fewer than 3-5 cells).
   auto for_candidates = [&](int i, auto&& visit) {
-    const int cx = cell_of(x_[i]), cy = cell_of(y_[i]), cz = cell_of(z_[i]);
+    const int cx = cell_x(x_[i]), cy = cell_y(y_[i]), cz = cell_z(z_[i]);
     int zc[3], nz = 0;
     for (int dz = -1; dz <= 1; ++dz) {
-      const int c = ((cz + dz) % nc + nc) % nc;
+      const int c = ((cz + dz) % ncz + ncz) % ncz;
       bool dup = false;
       for (int k = 0; k < nz; ++k) dup = dup || zc[k] == c;
       if (!dup) zc[nz++] = c;
@@ -281,8 +311,8 @@ void DemSystem::build_neighbours() {
     int yc[3], ys[3], ny = 0;
     for (int dy = -1; dy <= 1; ++dy) {
       const int raw = cy + dy;
-      const int c = (raw % nc + nc) % nc;
-      const int shift = raw >= nc ? 1 : (raw < 0 ? -1 : 0);
+      const int c = (raw % ncy + ncy) % ncy;
+      const int shift = raw >= ncy ? 1 : (raw < 0 ? -1 : 0);
       bool dup = false;
       for (int k = 0; k < ny; ++k) dup = dup || (yc[k] == c);
       if (!dup) {
@@ -294,17 +324,17 @@ void DemSystem::build_neighbours() {
     for (int a = 0; a < ny; ++a) {
       int xcells[8], nx = 0;
       auto add_x = [&](int c) {
-        c = ((c % nc) + nc) % nc;
+        c = ((c % ncx) + ncx) % ncx;
         for (int k = 0; k < nx; ++k)
           if (xcells[k] == c) return;
         xcells[nx++] = c;
       };
-      // A row is "across" the sheared face when it was reached through y wrap, or when nc < 3
+      // A row is "across" the sheared face when it was reached through y wrap, or when ncy < 3
       // makes the same row both neighbour and image: search it with the offset too.
-      const bool across = ys[a] != 0 || nc < 3;
-      if (!across || nc <= 4) {
-        if (nc <= 4) {
-          for (int c = 0; c < nc; ++c) add_x(c);
+      const bool across = ys[a] != 0 || ncy < 3;
+      if (!across || ncx <= 4) {
+        if (ncx <= 4) {
+          for (int c = 0; c < ncx; ++c) add_x(c);
         } else {
           for (int dx = -1; dx <= 1; ++dx) add_x(cx + dx);
         }
@@ -312,8 +342,8 @@ void DemSystem::build_neighbours() {
         // image row displaced by shift*offset: particle i at x sees j's image at x_j + shift*off,
         // so j's own x lies in [x_i - shift*off - cut, x_i - shift*off + cut].
         const double xc = x_[i] - ys[a] * off;
-        const int lo = static_cast<int>(std::floor((xc - list_cutoff_) / cs));
-        const int hi = static_cast<int>(std::floor((xc + list_cutoff_) / cs));
+        const int lo = static_cast<int>(std::floor((xc - list_cutoff_) / csx));
+        const int hi = static_cast<int>(std::floor((xc + list_cutoff_) / csx));
         for (int c = lo; c <= hi; ++c) add_x(c);
       }
       for (int b = 0; b < nx; ++b)
@@ -326,7 +356,7 @@ void DemSystem::build_neighbours() {
     if (half ? j <= i : j == i) return false;
     double dx = x_[i] - x_[j], dy = y_[i] - y_[j], dz = z_[i] - z_[j];
     int s = 0;
-    le_minimum_image(dx, dy, dz, l, half_l, off, s);
+    le_minimum_image(dx, dy, dz, box, off, s);
     return dx * dx + dy * dy + dz * dz < rc2;
   };
 
@@ -387,9 +417,9 @@ bool DemSystem::needs_rebuild() const {
 void DemSystem::compute_forces() {
   const auto t0 = Clock::now();
   const int n = size();
-  const double l = cfg_.box_length_m, half_l = 0.5 * l;
+  const Box box({lx_, ly_, lz_});
   const double off = offset_;
-  const double gl = rate_at(time_) * l;  // velocity jump across the sheared faces [m/s]
+  const double gl = rate_at(time_) * ly_;  // velocity jump across the sheared faces [m/s]
   const bool coh = cfg_.cohesion;
   const double coh_range = coh_range_, bond_d = bond_distance_;
   const bool uniform = uniform_;
@@ -405,7 +435,7 @@ void DemSystem::compute_forces() {
     const int j = nbr_j_[e];
     double dx = xi - x_[j], dy = yi - y_[j], dz = zi - z_[j];
     int s = 0;
-    le_minimum_image(dx, dy, dz, l, half_l, off, s);
+    le_minimum_image(dx, dy, dz, box, off, s);
     const double rsum = ri + radius_[j];
     const double reach = rsum + coh_range;
     const double d2 = dx * dx + dy * dy + dz * dz;
@@ -499,6 +529,15 @@ void DemSystem::compute_forces() {
   bonded_valid_ = false;
   cost_.forces_s += seconds_since(t0);
   if (bad) check_forces();  // throws NumericalFailure naming the particles
+  if (external_) {
+    // The per-particle external force (gravity, pressure gradient, drag: the caller's physics),
+    // added after the pair loop, which does not know about it.
+    const auto t1 = Clock::now();
+    external_(*this, fx_.data(), fy_.data(), fz_.data());
+    for (int i = 0; i < n; ++i) bad |= std::isfinite(fx_[i] + fy_[i] + fz_[i]) ? 0 : 1;
+    cost_.external_s += seconds_since(t1);
+    if (bad) check_forces();
+  }
 }
 
 void DemSystem::check_forces() const {
@@ -545,32 +584,32 @@ void DemSystem::kick_drift_wrap(double hk, double h) {
   // with the offset at the end of the step (the image has moved on with the boundary).
   const int n = size();
   const double rate = rate_at(time_);  // the rate of the step [t_n, t_n + dt)
-  const double l = cfg_.box_length_m, half_l = 0.5 * l;
-  double off = offset_ + rate * l * h;  // d offset/dt = gamma_dot L
-  if (off >= l || off < 0.0) off = wrap_coord(off, l);
-  const double gl = rate * l;
+  const double lx = lx_, ly = ly_, lz = lz_, half_ly = 0.5 * ly;
+  double off = offset_ + rate * ly * h;  // d offset/dt = gamma_dot L_y, kept in [0, L_x)
+  if (off >= lx || off < 0.0) off = wrap_coord(off, lx);
+  const double gl = rate * ly;
   double pmax = 0.0;
   const int nt = threads();
   (void)nt;
   auto body = [&](int i, double& pmax_acc) {
     const double a = hk * inv_mass_[i];
     double vx = vx_[i] + a * fx_[i], vy = vy_[i] + a * fy_[i], vz = vz_[i] + a * fz_[i];
-    const double cx = vx - rate * (y_[i] - half_l);
+    const double cx = vx - rate * (y_[i] - half_ly);
     const double c2 = cx * cx + vy * vy + vz * vz;
     pmax_acc = c2 > pmax_acc ? c2 : pmax_acc;  // max |c|^2 this step
     double x = x_[i] + h * vx, y = y_[i] + h * vy, z = z_[i] + h * vz;
-    if (y >= l) {  // crossed the top face: re-enter at the bottom, shifted by -offset, v_x - gamma_dot L
-      y -= l;
+    if (y >= ly) {  // crossed the top face: re-enter at the bottom, shifted by -offset, v_x - gamma_dot L
+      y -= ly;
       x -= off;
       vx -= gl;
     } else if (y < 0.0) {
-      y += l;
+      y += ly;
       x += off;
       vx += gl;
     }
-    if (!(y >= 0.0 && y < l)) y = wrap_coord(y, l);
-    if (!(x >= 0.0 && x < l)) x = wrap_coord(x, l);
-    if (!(z >= 0.0 && z < l)) z = wrap_coord(z, l);
+    if (!(y >= 0.0 && y < ly)) y = wrap_coord(y, ly);
+    if (!(x >= 0.0 && x < lx)) x = wrap_coord(x, lx);
+    if (!(z >= 0.0 && z < lz)) z = wrap_coord(z, lz);
     x_[i] = x, y_[i] = y, z_[i] = z;
     vx_[i] = vx, vy_[i] = vy, vz_[i] = vz;
   };
@@ -654,7 +693,8 @@ std::int64_t DemSystem::protocol_cycle() const {
 // read-only observables
 
 std::array<double, 3> DemSystem::displacement(int i, int j) const {
-  return minimum_image(position(i), position(j), cfg_.box_length_m, offset_);
+  int s = 0;
+  return minimum_image(position(i), position(j), box_lengths(), offset_, s);
 }
 
 const std::vector<std::pair<int, int>>& DemSystem::bonded_pairs() const {
@@ -720,8 +760,7 @@ void DemSystem::brute_force_forces(std::vector<double>& fx, std::vector<double>&
   // LE lattice: image of j at r_j + (k_x L + k_y offset, k_y L, k_z L) moving with
   // v_j + k_y gamma_dot L x_hat. No minimum-image convention, no lists.
   const int n = size();
-  const double l = cfg_.box_length_m;
-  const double gl = rate_at(time_) * l;
+  const double gl = rate_at(time_) * ly_;
   fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -729,7 +768,7 @@ void DemSystem::brute_force_forces(std::vector<double>& fx, std::vector<double>&
       for (int ky = -1; ky <= 1; ++ky)
         for (int kx = -2; kx <= 2; ++kx)
           for (int kz = -1; kz <= 1; ++kz) {
-            const double jx = x_[j] + kx * l + ky * offset_, jy = y_[j] + ky * l, jz = z_[j] + kz * l;
+            const double jx = x_[j] + kx * lx_ + ky * offset_, jy = y_[j] + ky * ly_, jz = z_[j] + kz * lz_;
             const double dx = x_[i] - jx, dy = y_[i] - jy, dz = z_[i] - jz;
             const double rsum = radius_[i] + radius_[j];
             const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -803,163 +842,6 @@ void DemSystem::set_state(const DemState& s) {
             "empty or the particle count " + std::to_string(n));
     fx_ = s.fx, fy_ = s.fy, fz_ = s.fz;
   }
-}
-
-// ---------------------------------------------------------------------------------------------
-// initial state and scene
-
-std::vector<Particle> random_particles(const DemConfig& cfg, const InitialState& init, std::uint64_t seed) {
-  require_in_range("InitialState.particles", init.particles, Range::at_least(1), "-");
-  require_in_range("InitialState.diameter_m", init.diameter_m, Range::positive(), "m");
-  require_in_range("InitialState.density_kg_m3", init.density_kg_m3, Range::positive(), "kg/m^3");
-  require_in_range("InitialState.min_gap_m", init.min_gap_m, Range::non_negative(), "m");
-  const double l = cfg.box_length_m;
-  const double d = init.diameter_m, sep = d + init.min_gap_m;
-  const int n = init.particles;
-  const double phi = n * constants::kPi / 6.0 * d * d * d / (l * l * l);
-  // Random sequential addition jams near 0.38; refuse clearly well before.
-  require_in_range("solids fraction N pi d^3 / (6 L^3)", phi, Range::open(0.0, 0.35), "-");
-  Rng pos_rng = make_rng(seed, 0x504f53ULL);  // "POS"
-  Rng vel_rng = make_rng(seed, 0x56454cULL);  // "VEL"
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const int nc = std::max(1, static_cast<int>(std::floor(l / sep)));
-  const double cs = l / nc;
-  std::vector<std::vector<int>> cells(static_cast<std::size_t>(nc) * nc * nc);
-  auto cell_of = [cs, nc](double v) { return std::min(nc - 1, std::max(0, static_cast<int>(v / cs))); };
-  std::vector<Particle> out;
-  out.reserve(n);
-  const std::int64_t max_tries = 2000LL * n + 100000;
-  std::int64_t tries = 0;
-  while (static_cast<int>(out.size()) < n) {
-    if (++tries > max_tries)
-      throw InvalidParameter("random placement: could not place " + std::to_string(n) + " non-overlapping spheres (d = " +
-                             format_number(d) + " m) in a box of side " + format_number(l) +
-                             " m after " + std::to_string(max_tries) + " tries; lower dem.particles or the solids fraction");
-    const std::array<double, 3> r{u01(pos_rng) * l, u01(pos_rng) * l, u01(pos_rng) * l};
-    const int cx = cell_of(r[0]), cy = cell_of(r[1]), cz = cell_of(r[2]);
-    bool ok = true;
-    for (int a = -1; a <= 1 && ok; ++a)
-      for (int b = -1; b <= 1 && ok; ++b)
-        for (int c = -1; c <= 1 && ok; ++c) {
-          const auto& cell = cells[(static_cast<std::size_t>((cx + a + nc) % nc) * nc + (cy + b + nc) % nc) * nc +
-                                   (cz + c + nc) % nc];
-          for (int k : cell) {
-            const auto dd = minimum_image(r, out[k].position_m, l, 0.0);
-            if (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2] < sep * sep) {
-              ok = false;
-              break;
-            }
-          }
-        }
-    if (!ok) continue;
-    Particle p;
-    p.id = static_cast<std::int64_t>(out.size());
-    p.radius_m = 0.5 * d;
-    p.mass_kg = init.density_kg_m3 * constants::kPi / 6.0 * d * d * d;
-    p.position_m = r;
-    cells[(static_cast<std::size_t>(cx) * nc + cy) * nc + cz].push_back(static_cast<int>(out.size()));
-    out.push_back(p);
-  }
-  const double rate0 = cfg.protocol.empty() ? 0.0 : cfg.protocol.front().rate_1_s;
-  const double sd = init.random_velocity_m_s >= 0.0 ? init.random_velocity_m_s
-                                                    : (rate0 > 0.0 ? kInitialRandomFraction * rate0 * d
-                                                                   : kInitialRandomSpeedAtRest);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::vector<std::array<double, 3>> c(out.size());
-  std::array<double, 3> mean_c{0.0, 0.0, 0.0};
-  double mass = 0.0;
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    c[k] = {sd * gauss(vel_rng), sd * gauss(vel_rng), sd * gauss(vel_rng)};
-    for (int a = 0; a < 3; ++a) mean_c[a] += out[k].mass_kg * c[k][a];
-    mass += out[k].mass_kg;
-  }
-  // Zero net peculiar momentum: under Lees-Edwards a net y-momentum P_y (conserved: neither the
-  // pair forces nor the face crossings change it) drives a uniform x-drift that never decays,
-  // d<v_x - u(y)>/dt = -gamma_dot P_y / M (each net upward crossing takes gamma_dot L off one
-  // particle's v_x), and theta about the imposed profile grows as (gamma_dot P_y t / M)^2 / 3. A hot
-  // start (sd = 0.022 m/s, 471 particles) left P_y/M = 1.1e-3 m/s and a drift of 0.30 m/s after
-  // 2 s; docs/theory-dem.md section 5.
-  for (int a = 0; a < 3; ++a) mean_c[a] = out.empty() ? 0.0 : mean_c[a] / mass;
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    auto& p = out[k];
-    p.velocity_m_s = {streaming_velocity(p.position_m[1], rate0, l) + c[k][0] - mean_c[0], c[k][1] - mean_c[1],
-                      c[k][2] - mean_c[2]};
-  }
-  return out;
-}
-
-namespace {
-/// Cohesion from the scene: F_coh(D) of Eqs. (2)-(7) and the rupture distance D_r.
-void attach_cohesion(DemConfig& c, const scene::Scene& s) {
-  const auto bridge = std::make_shared<const cohesion::CapillaryBridge>(cohesion::capillary_params(s));
-  c.min_separation_m = bridge->min_separation();
-  c.rupture_distance_m = bridge->rupture_distance();
-  if (!bridge->cohesive()) {  // e.g. the particle-radius reading: no bridge above D_min
-    c.cohesion = false;
-    return;
-  }
-  // The law the scene selects (cohesion.surrogate: exact | polynomial5 | sqrt-chebyshev); the
-  // engine tabulates it once (cohesion_table_points) for the pair loop.
-  const auto table = std::make_shared<const cohesion::CapillaryForceTable>(cohesion::CapillaryForceTable::from_scene(s));
-  if (!table->enabled()) {
-    c.cohesion = false;
-    return;
-  }
-  c.min_separation_m = table->min_separation();
-  c.rupture_distance_m = table->rupture_distance();
-  c.cohesion_force_n = [table](double gap_m) { return table->force(gap_m); };  // Eqs. (2), (3) via the surrogate
-}
-}  // namespace
-
-InitialState initial_state(const scene::Scene& s) {
-  InitialState init;
-  init.particles = static_cast<int>(s.integer("dem.particles"));
-  init.diameter_m = s.real("particle.diameter");
-  init.density_kg_m3 = s.real("particle.density");
-  const double rate0 = s.reals("shear.rates").front();
-  if (rate0 > 0.0)  // (at rest the engine's fixed fallback speed applies)
-    init.random_velocity_m_s = s.real("shear.initial_random_fraction") * rate0 * init.diameter_m;
-  return init;
-}
-
-DemConfig dem_config(const scene::Scene& s) {
-  DemConfig c;
-  const double d = s.real("particle.diameter");
-  const double rho = s.real("particle.density");
-  const double n = static_cast<double>(s.integer("dem.particles"));
-  const double eps = s.real("shear.solids_fraction");
-  // L from N and eps_s (Table 1: N = 471, eps_s = 0.1 => L/d = 13.51); dem.box_length_over_diameter
-  // is the printed value, checked for consistency by V-INF-001.
-  c.box_length_m = d * std::cbrt(n * constants::kPi / (6.0 * eps));
-  const auto& rates = s.reals("shear.rates");
-  const auto& durs = s.reals("shear.durations");
-  c.protocol.clear();
-  for (std::size_t k = 0; k < rates.size(); ++k) c.protocol.push_back({rates[k], durs[k]});
-  c.integrator = s.choice("dem.integrator") == "velocity-verlet" ? Integrator::VelocityVerlet
-                                                                 : Integrator::SemiImplicitEuler;
-  c.youngs_modulus_pa = s.real("particle.youngs_modulus");
-  c.poisson_ratio = s.real("particle.poisson_ratio");
-  c.restitution = s.real("particle.restitution");
-  c.damping_force = s.choice("contact.damping_force") == "tensile" ? DampingForce::Tensile : DampingForce::Clipped;
-  const double mass = rho * constants::kPi / 6.0 * d * d * d;
-  const double v_ref = s.real("dem.reference_impact_speed");
-  const double tc = hertz_contact_time(0.5 * d, mass, c.youngs_modulus_pa, c.poisson_ratio, v_ref);
-  const double spc = s.real("dem.steps_per_contact_time");
-  c.dt_s = tc / spc;
-  if (spc < kMinStepsPerContact && !s.boolean("dem.allow_underresolved_dt"))
-    throw InvalidParameter("dem.steps_per_contact_time = " + format_number(spc) + ": dt = t_c/" + format_number(spc) +
-                           " = " + format_number(c.dt_s) + " s cannot resolve a Hertz contact (t_c = " +
-                           format_number(tc) + " s at dem.reference_impact_speed = " + format_number(v_ref) +
-                           " m/s); must be >= " + format_number(kMinStepsPerContact) +
-                           " (set dem.allow_underresolved_dt=true to override)");
-  c.cohesion = s.boolean("cohesion.enabled");
-  if (c.cohesion) attach_cohesion(c, s);
-  return c;
-}
-
-DemSystem DemSystem::from_scene(const scene::Scene& s, std::uint64_t seed) {
-  const DemConfig cfg = dem_config(s);
-  return DemSystem(cfg, random_particles(cfg, initial_state(s), seed));
 }
 
 }  // namespace cohbench::dem

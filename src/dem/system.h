@@ -63,7 +63,14 @@ struct ShearStep {
 /// Everything the engine needs besides the particles. SI units. Built from a scene by
 /// dem_config(scene) or by hand in tests.
 struct DemConfig {
-  double box_length_m = 0.0;               ///< L [m], cube side, > 0
+  double box_length_m = 0.0;               ///< L [m], cube side, > 0 (when box_lengths_m is unset)
+  /// The box policy: edge lengths (L_x, L_y, L_z) [m] of a rectangular periodic box, each > 0; all
+  /// 0 (the default) selects the cube of side box_length_m. Shear (a protocol rate > 0) works in
+  /// either: the image above is displaced in x by the offset (kept in [0, L_x)) and moves with
+  /// gamma_dot L_y. The riser DEM uses a rectangular box at rate 0 (fully periodic).
+  std::array<double, 3> box_lengths_m{0.0, 0.0, 0.0};
+  /// The three edge lengths in effect [m].
+  std::array<double, 3> box() const;
   /// Shear protocol, repeated cyclically (one cycle = one oscillation). A single step is a
   /// constant rate. The LE offset integrates gamma_dot continuously across steps.
   std::vector<ShearStep> protocol = {{0.0, 1.0}};
@@ -127,6 +134,7 @@ struct CostSplit {
   double neighbours_s = 0.0;   ///< cell binning + Verlet list builds
   double forces_s = 0.0;       ///< pair loop (forces, contact flags, bonds)
   double integration_s = 0.0;  ///< kicks, drifts, wraps, displacement tracking
+  double external_s = 0.0;     ///< the external-force hook (DemSystem::set_external_force)
   std::int64_t list_builds = 0;
 };
 
@@ -155,6 +163,9 @@ std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::
 /// velocity v_i - v_j of the pair gains -shift_y * gamma_dot * L in x.
 std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
                                     double box_length_m, double offset_m, int& shift_y);
+/// Same in a rectangular box (L_x, L_y, L_z) [m] (offset in x, applied across the y faces).
+std::array<double, 3> minimum_image(const std::array<double, 3>& ri, const std::array<double, 3>& rj,
+                                    const std::array<double, 3>& box_m, double offset_m, int& shift_y);
 
 /// Streaming velocity u_x(y) = gamma_dot (y - L/2) [m/s] (docs/conventions.md "## DEM").
 inline double streaming_velocity(double y_m, double rate_1_s, double box_length_m) {
@@ -169,6 +180,13 @@ double hertz_contact_time(double radius_m, double mass_kg, double youngs_modulus
 /// DemConfig from the oscillating-shear scene (dt = t_c / dem.steps_per_contact_time; refuses
 /// dt > t_c/10 unless dem.allow_underresolved_dt). Throws InvalidParameter.
 DemConfig dem_config(const scene::Scene& s);
+/// The particle physics of either scene into c: contact (Table 1, Table 2), dt = t_c /
+/// dem.steps_per_contact_time (refused above t_c/10 unless dem.allow_underresolved_dt) and the
+/// capillary cohesion (Eqs. 2-7) when cohesion.enabled. Throws InvalidParameter.
+void apply_particle_physics(DemConfig& c, const scene::Scene& s);
+/// F_coh(D) of Eqs. (2)-(7) (the scene's surrogate) and D_min, D_rupture into c; c.cohesion = false
+/// when the scene's bridge is not cohesive.
+void attach_cohesion(DemConfig& c, const scene::Scene& s);
 /// InitialState from the scene (N, d_1, rho_s, and the random velocity from shear.initial_random_fraction).
 InitialState initial_state(const scene::Scene& s);
 
@@ -209,7 +227,19 @@ class DemSystem {
   std::array<double, 3> position(int i) const { return {x_[i], y_[i], z_[i]}; }
   std::array<double, 3> velocity(int i) const { return {vx_[i], vy_[i], vz_[i]}; }
 
-  double box_length() const { return cfg_.box_length_m; }  ///< L [m]
+  double box_length() const { return lx_; }  ///< L [m] of the cube (L_x of a rectangular box)
+  std::array<double, 3> box_lengths() const { return {lx_, ly_, lz_}; }  ///< (L_x, L_y, L_z) [m]
+
+  /// The per-particle external-force hook: called at the end of every force evaluation (after
+  /// the pair loop, with the positions and velocities that the pair forces used) to add forces
+  /// [N] to fx, fy, fz (size() values each). The pair loop knows nothing about it; an empty
+  /// function (the default) adds nothing, so a shear run is unchanged bit for bit. Whatever the
+  /// hook captures must outlive the system (a copied system copies the hook).
+  using ExternalForce = std::function<void(const DemSystem& s, double* fx_n, double* fy_n, double* fz_n)>;
+  void set_external_force(ExternalForce f) { external_ = std::move(f); }
+  /// Re-evaluates the forces at the current state (after the hook's inputs changed), so that the
+  /// next step's kick uses them. Changes no contact flag or onset count (same positions).
+  void refresh_forces() { compute_forces(); }
   double offset() const { return offset_; }                 ///< LE offset [m], in [0, L)
   double time() const { return time_; }                     ///< simulated time [s]
   std::int64_t steps() const { return step_; }
@@ -221,7 +251,7 @@ class DemSystem {
   int protocol_step() const;
   std::int64_t protocol_cycle() const;
   /// Streaming velocity at height y at the current rate [m/s].
-  double streaming(double y_m) const { return streaming_velocity(y_m, shear_rate(), cfg_.box_length_m); }
+  double streaming(double y_m) const { return streaming_velocity(y_m, shear_rate(), ly_); }
 
   /// Minimum-image displacement r_i - r_j [m] with the current offset.
   std::array<double, 3> displacement(int i, int j) const;
@@ -339,9 +369,12 @@ class DemSystem {
   std::vector<int> nbr_start_, nbr_j_;
   std::vector<std::uint8_t> nbr_contact_, nbr_bond_;  // per entry flags from the last force pass
   std::vector<int> nbr_shift_;                        // scratch for list build
+  // box policy: edge lengths [m] (DemConfig::box()) and cells per axis
+  double lx_ = 0.0, ly_ = 0.0, lz_ = 0.0;
   // cells
   std::vector<int> cell_head_, cell_next_;
-  int ncell_ = 1;
+  int ncx_ = 1, ncy_ = 1, ncz_ = 1;
+  ExternalForce external_;
   std::uint64_t onsets_total_ = 0;
   std::vector<int> old_start_, old_j_;
   std::vector<std::uint8_t> old_contact_;

@@ -7,14 +7,15 @@ namespace cohbench::scene {
 
 void declare_dem_keys(Schema& s) {
   const std::vector<std::string> shear = {kShearScene};
+  const std::vector<std::string> both = {kShearScene, kRiserScene};
   s.choice("dem.integrator", "semi-implicit-euler", {"semi-implicit-euler", "velocity-verlet"},
            "time integrator (Sec. 2.1.2: 'Euler' read as semi-implicit Euler, see docs/errata.md)", shear);
   s.real("dem.steps_per_contact_time", 50.0, "-", Range::at_least(1.0),
-         "dt = t_c / this, t_c the Hertz contact time at dem.reference_impact_speed", shear);
+         "dt = t_c / this, t_c the Hertz contact time at dem.reference_impact_speed", both);
   s.real("dem.reference_impact_speed", 1.0, "m/s", Range::positive(),
-         "impact speed at which the Hertz contact time fixing dt is evaluated", shear);
+         "impact speed at which the Hertz contact time fixing dt is evaluated", both);
   s.boolean("dem.allow_underresolved_dt", false,
-            "accept dt > t_c/10 (refused by default: a contact would not be resolved)", shear);
+            "accept dt > t_c/10 (refused by default: a contact would not be resolved)", both);
   s.integer("dem.particles", 471, Range::at_least(2), "N, number of particles (Table 1)", shear);
   s.real("dem.box_length_over_diameter", 13.51, "-", Range::positive(), "L/d, cubic box side over d_1 (Table 1)", shear);
   s.real("shear.solids_fraction", 0.1, "-", Range::open(0.0, 0.64), "eps_s, solid volume fraction (Table 1)", shear);
