@@ -41,12 +41,6 @@ void parse_protocol(const std::string& text, std::vector<double>& rates, std::ve
   }
 }
 
-bool user_set(const CommonFlags& f, const std::string& key) {
-  for (const auto& s : f.sets)
-    if (s.rfind(key + "=", 0) == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, event statistics, checkpoints") {
@@ -123,7 +117,7 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
     scene::Scene sc = load_scene(f, scene::kShearScene);
     if (f.quick) {  // reduced scene: seconds of CPU (user --set wins)
       auto quick = [&](const std::string& key, const scene::Value& v) {
-        if (!user_set(f, key)) sc.set(key, v, "--quick");
+        if (!key_set_by_user(f, key)) sc.set(key, v, "--quick");
       };
       quick("dem.particles", std::int64_t{64});
       quick("shear.durations", std::vector<double>(sc.reals("shear.rates").size(), 0.002));

@@ -121,6 +121,8 @@ class TtyProgress : public ProgressSink {
 };
 /// True when stderr is a terminal and !json.
 bool progress_wanted(const CommonFlags& flags);
+/// True when --set KEY=... was given (a command's --quick defaults then yield to the user's value).
+bool key_set_by_user(const CommonFlags& flags, const std::string& key);
 
 /// Closest candidate by edit distance (for "did you mean"); "" if none is close.
 std::string closest(const std::string& word, const std::vector<std::string>& candidates);

@@ -148,6 +148,12 @@ void emit(const Json& j, const CommonFlags& flags) {
   else print_human(j);
 }
 
+bool key_set_by_user(const CommonFlags& f, const std::string& key) {
+  for (const auto& s : f.sets)
+    if (s.rfind(key + "=", 0) == 0) return true;
+  return false;
+}
+
 bool progress_wanted(const CommonFlags& flags) { return !flags.json && ::isatty(STDERR_FILENO) == 1; }
 
 TtyProgress::TtyProgress(bool enabled) : enabled_(enabled), start_(now_seconds()) {}

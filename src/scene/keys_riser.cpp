@@ -19,6 +19,26 @@ void declare_riser_keys(Schema& s) {
               "eps_s values of the sweep (Sec. 2.2.1, Fig. 4: 0.0075 to 0.02)", riser);
   s.real("riser.initial_theta", 1e-4, "m^2/s^2", Range::positive(), "T_i/m_i at t = 0 (Sec. 2.2.2)", riser);
 
+  // ---- DEM riser with two-way gas coupling (src/coupling/riser_dem.h, docs/theory-riser-dem.md) ----
+  s.real("riser.filter_width_over_diameter", 3.0, "-", Range::closed(0.0, 100.0),
+         "sigma/d_1: standard deviation of the Gaussian coupling filter (0 = cloud-in-cell only)", riser);
+  s.boolean("riser.self_correction", true,
+            "remove each particle's own steady disturbance from the gathered gas velocity (self_response.h)", riser);
+  s.choice("riser.drag_fraction", "local", {"local", "mean"},
+           "phi in App. A's drag: the filtered solids fraction at the particle (own volume removed) or the box's eps_s",
+           riser);
+  s.boolean("riser.frozen_particles", false, "hold the particles fixed (frozen-array verification)", riser);
+  s.real("riser.duration", 1.0, "s", Range::open_closed(0.0, 1000.0), "simulated time of a DEM riser run", riser);
+  s.real("riser.averaging_start", 0.5, "s", Range::non_negative(),
+         "start of the averaging window of the DEM riser summary (window = [this, riser.duration])", riser);
+  s.real("riser.output_interval", 1e-3, "s", Range::open_closed(0.0, 10.0), "DEM riser time-series interval", riser);
+  s.real("riser.checkpoint_interval", 0.05, "s", Range::open_closed(0.0, 1000.0), "DEM riser checkpoint interval",
+         riser);
+  s.real("riser.gas_step_fraction", 0.9, "-", Range::open_closed(0.0, 1.0),
+         "coupling interval K dt as a fraction of the gas stable step (one gas step per interval)", riser);
+  s.choice("riser.gas_scheme", "heun", {"heun", "euler"}, "gas time scheme (src/gas/gas_solver.h)", riser);
+  s.integer("riser.summary_blocks", 10, Range::closed(2, 1000), "blocks of the DEM riser summary's standard errors", riser);
+
   // ---- continuum riser: numerics (Boost.Odeint) ----
   s.choice("continuum.stepper", "dopri5", {"dopri5", "cash_karp54", "msbdf"},
            "error-controlled ODE stepper: Dormand-Prince 5(4) or Cash-Karp 5(4) (Boost.Odeint), or the stiff "

@@ -1,0 +1,178 @@
+// cohbench coupling — the DEM of the unbounded riser with two-way gas coupling.
+//
+// Model card
+//   Name: CFD-DEM of a fully periodic gas-solid riser (Kellogg et al. 2023, Sec. 2.2.1 and 2.2.3,
+//     Eqs. 29-31, Table 3, App. A), the DEM the paper compares its continuum with (Fig. 4).
+//   Particles (Eq. 29): m dv/dt = F_coh + F_cont + m g + F_drag - V_p grad P, the contact and
+//     cohesion laws of the shear DEM (src/dem/system.h, its pair loop unchanged) and the rest
+//     through the engine's per-particle external-force hook:
+//       F_drag = 3 pi mu_g d (1 - phi)^2 F(phi, Re) (u_g - v)   (App. A, src/kinetic/drag_bso.h,
+//                the same code the continuum uses), Re = rho_g (1 - phi) |u_g - v| d / (2 mu_g);
+//       grad P = G + grad p': G = the uniform mean gradient that balances the weight of the whole
+//                system (gas + solids) per unit volume, so the mixture does not accelerate (the
+//                continuum's Delta P / H), p' the periodic part of the gas pressure.
+//   Gas (Eqs. 30-31): src/gas/gas_solver.h on the box's periodic MAC grid (cells of
+//     riser.grid_ratio d_1), driven by G, with eps_g = 1 - (deposited solids fraction) and the
+//     drag reaction deposited as its momentum source.
+//   Coupling (filter.h, self_response.h; docs/theory-riser-dem.md): one gas step per coupling
+//     interval of K DEM steps, K dt <= the gas stable step. At the start of an interval the gas
+//     velocity, pressure gradient and solids fraction are gathered at the particles with the
+//     filtered kernel and frozen for the interval; the drag coefficient beta_i is evaluated once
+//     per interval, the drag force beta_i (u_i - v_i) every DEM step. The particle's own steady
+//     disturbance is removed (u_i = gathered + M(|slip|) F_i, F_i the drag of the previous interval) and its
+//     own volume is removed from the gathered phi. At the end the drag impulse of the interval is
+//     deposited (with the stencils it was gathered with), the new solids fraction deposited, and
+//     the gas advanced one step with d eps_g/dt = (new - old)/(K dt).
+//   Conservation (to round-off): gas volume; particle volume on the grid; mixture momentum —
+//     the drag impulse is the same on both sides, G and gravity balance exactly, and the particles
+//     receive the pressure impulse -dt sum_faces grad p' eps_s,f V_cell of the gas step just taken
+//     (over the next interval, scaled by the ratio of the two interval lengths), which cancels the
+//     gas's -dt sum eps_g,f grad p' V_cell because eps_g,f + eps_s,f = 1 and grad p' is periodic.
+//   phi in App. A: riser.drag_fraction = local (the filtered solids fraction at the particle,
+//     own volume removed; default) or mean (the box's eps_s, as the homogeneous continuum). At the
+//     sweep point eps_s = 0.01 the local value straddles App. A's branch switch; the two choices
+//     bracket the effect (docs/theory-riser-dem.md, "The phi = 0.01 branch").
+//   Frame: computed in the frame of zero mixture momentum; reported velocities are shifted so
+//     that the mean gas velocity is riser.target_gas_velocity (0.515 m/s, Table 3), as the
+//     continuum does (src/continuum/riser_solver.cpp).
+//   Agglomerates: connected components of the bond graph (the shear DEM's union-find,
+//     src/dem/observe_snapshot.h); per size i = 1..S and above S: phi_i (fraction of primary
+//     particles), u_i (mean vertical centre-of-mass velocity), slip u_g - u_i, theta_i (mean of
+//     |V - <V>_i|^2 / 3 over the size's agglomerates, per unit mass), J_i = rho_s eps_s phi_i u_i.
+//   Units: SI throughout.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "core/json.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "dem/system.h"
+#include "gas/gas_solver.h"
+#include "scene/scene.h"
+
+namespace cohbench::coupling {
+
+enum class DragFraction { Local, Mean };
+
+/// Everything a riser run needs, resolved from the riser scene. SI units.
+struct RiserDemSpec {
+  std::array<double, 3> box_m{};      ///< W, H, W [m] (riser.width, riser.height)
+  double diameter_m = 64e-6;          ///< d_1 [m]
+  double density_kg_m3 = 2500.0;      ///< rho_s [kg/m^3]
+  double solids_fraction = 0.01;      ///< eps_s of the box [-] (N pi d^3 / (6 V) after rounding N)
+  int particles = 0;                  ///< N
+  double gravity_m_s2 = 9.81;         ///< |g| [m/s^2], acting in -y
+  double target_gas_velocity_m_s = 0.515;
+  double filter_width_m = 0.0;        ///< sigma [m]
+  bool self_correction = true;
+  DragFraction drag_fraction = DragFraction::Local;
+  bool frozen = false;                ///< particles held fixed (the frozen-array verification)
+  double duration_s = 1.0;
+  double averaging_start_s = 0.5;
+  double output_interval_s = 1e-3;
+  double checkpoint_interval_s = 0.05;
+  double gas_step_fraction = 0.9;     ///< K dt <= this * the gas stable step
+  int sizes = 5;                      ///< S
+  int summary_blocks = 10;
+  gas::GridSpec grid;
+  gas::GasParams gas;
+  dem::DemConfig dem;
+};
+
+/// The spec of the scene (riser scene keys); particles > 0 overrides the eps_s-derived count.
+/// Throws InvalidParameter.
+RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override = 0);
+
+/// One sample of the observers.
+struct RiserSample {
+  double t_s = 0;
+  std::vector<double> phi, flux, theta, slip, u;  ///< per size 1..S (flux J_i [kg/(m^2 s)], u_i reported frame)
+  double phi_above = 0, flux_total = 0, u_gas = 0;  ///< u_gas: computed frame [m/s]
+  std::array<double, 3> theta_axes{};       ///< theta_x, theta_y, theta_z of the particles [m^2/s^2]
+  double momentum_balance = 0;              ///< |P_gas + P_s + pending|_y / (|P_gas| + |P_s|)_y [-]
+  double momentum_total_y = 0;              ///< P_gas + P_s + pending, y [kg m/s]
+  double gas_mass_error = 0;                ///< |m_g - m_g0| / m_g0 [-]
+  double kinetic_energy_solids = 0, kinetic_energy_gas = 0;  ///< computed frame [J]
+  double drag_power = 0;                    ///< sum beta |u_i - v|^2 [W] (dissipated by drag)
+  int dem_steps_per_gas_step = 0;
+};
+
+/// The coupled system: a DEM engine (rectangular periodic box, rate 0) plus the gas.
+class RiserDem {
+ public:
+  RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particles);
+  RiserDem(const RiserDem&) = delete;
+  RiserDem& operator=(const RiserDem&) = delete;
+
+  /// A uniform gas velocity [m/s] (initial condition; e.g. the one that makes the mixture
+  /// momentum zero when the particles start moving).
+  void set_uniform_gas_velocity(const std::array<double, 3>& u_m_s);
+  /// One coupling interval (K DEM steps + one gas step). Throws NumericalFailure.
+  void advance();
+  double time() const { return gas_.time(); }  ///< the gas clock [s] (frozen particles do not step)
+  const dem::DemSystem& system() const { return *sys_; }
+  const gas::GasSolver& gas() const { return gas_; }
+  const RiserDemSpec& spec() const { return spec_; }
+  /// The observers' sample of the current state.
+  RiserSample sample() const;
+  /// Mean drag force per particle over the last interval [N] and its App. A prediction at the
+  /// box's eps_s and the mean interstitial slip (frozen-array check).
+  std::array<double, 2> mean_drag_y() const;
+  /// The isolated-sphere terminal slip of App. A's drag under this run's forces [m/s]:
+  /// 3 pi mu d F(0, Re(s)) s = V_p (rho_s - rho_g) g V_g / V (GSL Brent root).
+  double isolated_terminal_slip() const { return homogeneous_slip(0.0); }
+  /// The slip of a homogeneous suspension at solids fraction phi under the same force balance,
+  /// 3 pi mu d (1 - phi)^2 F(phi, Re(s)) s = V_p (rho_s - rho_g) g V_g / V [m/s]: the steady
+  /// momentum balance (Eq. 20) of the continuum with singlets only (the non-cohesive reference).
+  double homogeneous_slip(double phi) const;
+  /// Mean interstitial gas velocity (gas momentum / gas mass) [m/s], computed frame.
+  std::array<double, 3> mean_gas_velocity() const;
+  std::int64_t dem_steps() const { return sys_->steps(); }
+  std::int64_t gas_steps() const { return gas_.steps(); }
+  double gas_seconds() const { return gas_s_; }
+  double coupling_seconds() const { return coupling_s_; }
+
+  Json state() const;
+  void restore(const Json& j);
+
+ private:
+  void gather();    // start of an interval: per-particle u_i, beta_i, constant forces
+  void finish(double dt_c);  // end: deposit and one gas step
+
+  RiserDemSpec spec_;
+  std::unique_ptr<dem::DemSystem> sys_;
+  gas::GasSolver gas_;
+  struct Impl;
+  std::shared_ptr<Impl> impl_;  // coupling state (kernels, per-particle arrays)
+  double gas_s_ = 0, coupling_s_ = 0;
+};
+
+struct RiserDemOptions {
+  std::uint64_t seed = kDefaultSeed;
+  int replicate = 0;
+  std::filesystem::path out_dir;
+  int threads = 0;
+  int particles_override = 0;
+  /// Testing seam: stop (as if killed) after the first checkpoint at or after this time [s]; < 0 = off.
+  double stop_after_s = -1;
+  double snapshot_interval_s = 0;  ///< > 0: particle (extended XYZ) and gas (VTK) snapshots
+};
+
+struct RiserDemResult {
+  Json stats, summary;
+  bool finished = false;
+};
+
+/// A fresh run of the riser scene (random non-overlapping positions, particles and gas at rest).
+RiserDemResult run_riser_dem(const scene::Scene& s, const RiserDemOptions& opt, ProgressSink* progress = nullptr);
+/// Continues the run in dir from its checkpoint, bit for bit.
+RiserDemResult resume_riser_dem(const std::filesystem::path& dir, const RiserDemOptions& opt,
+                                ProgressSink* progress = nullptr);
+
+inline constexpr const char* kRiserCheckpointFormat = "cohbench-riser-dem-checkpoint/1";
+
+}  // namespace cohbench::coupling

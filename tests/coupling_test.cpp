@@ -1,0 +1,238 @@
+// Unit tests of the riser coupling room (src/coupling) and of the engine's box policy and
+// external-force hook (src/dem/system.h) that it relies on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.h"
+#include "coupling/filter.h"
+#include "coupling/riser_dem.h"
+#include "coupling/self_response.h"
+#include "dem/system.h"
+#include "scene/scene.h"
+
+using namespace cohbench;
+using namespace cohbench::coupling;
+
+namespace {
+
+gas::PeriodicGrid small_grid() { return gas::PeriodicGrid(gas::GridSpec{{1.0e-3, 2.0e-3, 0.8e-3}, {8, 16, 6}}); }
+
+struct Cloud {
+  std::vector<double> x, y, z, q;
+};
+Cloud cloud(std::size_t n, const gas::PeriodicGrid& g, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Cloud c;
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x.push_back(u(rng) * g.length(0));
+    c.y.push_back(u(rng) * g.length(1));
+    c.z.push_back(u(rng) * g.length(2));
+    c.q.push_back(u(rng) - 0.3);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(GridFilter, RowsAndColumnsSumToOneAndItIsSymmetric) {
+  const auto g = small_grid();
+  const GridFilter f(g, 1.7e-4);  // wraps the 6-cell axis
+  std::vector<double> field(g.size(), 0.0);
+  field[g.index(3, 5, 2)] = 1.0;
+  f.apply(field);
+  const double sum = std::accumulate(field.begin(), field.end(), 0.0);
+  EXPECT_NEAR(sum, 1.0, 1e-14);
+  // symmetry: <G e_a, e_b> = <e_a, G e_b>
+  std::vector<double> other(g.size(), 0.0);
+  other[g.index(7, 0, 5)] = 1.0;
+  f.apply(other);
+  EXPECT_NEAR(field[g.index(7, 0, 5)], other[g.index(3, 5, 2)], 1e-17);
+}
+
+TEST(GridFilter, RefusesNegativeWidth) { EXPECT_THROW(GridFilter(small_grid(), -1.0), InvalidParameter); }
+
+TEST(Transfer, DepositConservesAndGatherIsItsTranspose) {
+  const auto g = small_grid();
+  Transfer t(g, 1.3e-4);
+  const auto c = cloud(37, g, 5);
+  t.set_positions(c.x.data(), c.y.data(), c.z.data(), c.q.size());
+  std::vector<double> field;
+  t.deposit(c.q, field);
+  const double total = std::accumulate(field.begin(), field.end(), 0.0) * g.cell_volume();
+  EXPECT_NEAR(total, std::accumulate(c.q.begin(), c.q.end(), 0.0), 1e-13);
+  // <T G f, q> = <f, G T^T q> V_cell for any cell field f
+  std::vector<double> f(g.size());
+  for (std::size_t k = 0; k < f.size(); ++k) f[k] = std::sin(0.37 * static_cast<double>(k)) + 0.1;
+  std::vector<double> at;
+  t.gather(f, at);
+  double lhs = 0.0, rhs = 0.0;
+  for (std::size_t i = 0; i < at.size(); ++i) lhs += at[i] * c.q[i];
+  for (std::size_t k = 0; k < f.size(); ++k) rhs += f[k] * field[k] * g.cell_volume();
+  EXPECT_NEAR(lhs, rhs, 1e-12 * std::abs(lhs));
+  // faces: sum of the deposited source x V_cell = sum of the forces; transposition again
+  for (int a = 0; a < 3; ++a) {
+    std::vector<double> s(g.size(), 0.0);
+    t.deposit_face(c.q, a, s);
+    EXPECT_NEAR(std::accumulate(s.begin(), s.end(), 0.0) * g.cell_volume(), std::accumulate(c.q.begin(), c.q.end(), 0.0),
+                1e-13);
+    t.gather_face(f, a, at);
+    double l2 = 0.0, r2 = 0.0;
+    for (std::size_t i = 0; i < at.size(); ++i) l2 += at[i] * c.q[i];
+    for (std::size_t k = 0; k < f.size(); ++k) r2 += f[k] * s[k] * g.cell_volume();
+    EXPECT_NEAR(l2, r2, 1e-12 * std::abs(l2)) << "axis " << a;
+  }
+}
+
+TEST(Transfer, SelfWeightIsTheOwnContributionToTheGatheredDeposit) {
+  const auto g = small_grid();
+  Transfer t(g, 1.3e-4);
+  const auto c = cloud(3, g, 9);
+  for (std::size_t i = 0; i < 3; ++i) {
+    t.set_positions(&c.x[i], &c.y[i], &c.z[i], 1);
+    std::vector<double> field, at, self;
+    t.deposit(std::vector<double>{1.0}, field);
+    t.gather(field, at);
+    t.self_weight(self);
+    EXPECT_NEAR(self[0], at[0], 1e-10 * at[0]);
+  }
+}
+
+TEST(Transfer, GatheredDepositIsNearlyIndependentOfThePositionInTheCell) {
+  // sigma = 1.5 h, quadratic B-spline: moments up to the second are position independent; the
+  // fourth-moment remainder measured 0.46 % (cloud-in-cell: 20 %). The bound, 1 %, keeps the
+  // self-response correction (about 15 % of the slip at sigma = 3 d) within 0.15 % of the slip.
+  const gas::PeriodicGrid g(gas::GridSpec{{16 * 1e-4, 16 * 1e-4, 16 * 1e-4}, {16, 16, 16}});
+  Transfer t(g, 1.5e-4);
+  std::vector<double> self;
+  double first = 0.0;
+  for (double f : {0.0, 0.25, 0.5, 0.77}) {
+    const double x = (5 + f) * 1e-4, y = (7 + 0.3 * f) * 1e-4, z = (2 + 0.9 * f) * 1e-4;
+    t.set_positions(&x, &y, &z, 1);
+    t.self_weight(self);
+    if (first == 0.0) first = self[0];
+    EXPECT_NEAR(self[0], first, 1e-2 * first) << "fraction " << f;
+  }
+}
+
+TEST(SelfResponse, StokesLimitMatchesTheContinuousGaussianBlob) {
+  // Large periodic box, fine grid relative to sigma: the mode sum tends to the force-coupling
+  // value u = F / (6 pi mu a), a = sqrt(pi) s, for a Gaussian envelope of standard deviation
+  // s^2 = sigma^2 + h^2/4 (filter + quadratic B-spline), reduced by the periodic images
+  // (Hasimoto 1959, simple cubic lattice: 1 - 2.837 a/L); check to 2 %.
+  const double h = 1e-4, L = 64 * h, sigma = 2.0 * h;
+  const gas::PeriodicGrid g(gas::GridSpec{{L, L, L}, {64, 64, 64}});
+  const GridFilter f(g, sigma);
+  SelfResponseParams p;
+  p.points = 2;
+  const SelfResponse s(f, p);
+  const auto m = s.exact(0.0);
+  const double a = std::sqrt(3.14159265358979) * std::sqrt(sigma * sigma + 0.25 * h * h);
+  const double blob = (1.0 - 2.837 * a / L) / (6.0 * 3.14159265358979 * p.viscosity_pa_s * a);
+  EXPECT_NEAR(m[0], blob, 0.02 * blob);
+  EXPECT_NEAR(m[1], m[0], 1e-12 * m[0]);  // cubic box: isotropic at U = 0
+  // Oseen: advection screens the disturbance
+  const auto mo = s.exact(0.5);
+  EXPECT_LT(mo[1], m[1]);
+  EXPECT_LT(mo[0], m[0]);
+}
+
+TEST(DemBoxPolicy, RectangularPeriodicBoxMatchesBruteForce) {
+  dem::DemConfig c;
+  c.box_lengths_m = {1.1e-3, 2.3e-3, 0.9e-3};
+  c.dt_s = 1e-8;
+  std::vector<dem::Particle> ps;
+  const double r = 32e-6, m = 2500 * 4.18879 * r * r * r;
+  // pairs across each periodic face, overlapping
+  const double xs[6][3] = {{5e-6, 1e-3, 4e-4},  {1.1e-3 - 5e-5, 1e-3, 4e-4},   {5e-4, 3e-6, 4e-4},
+                           {5e-4, 2.3e-3 - 6e-5, 4.1e-4}, {2e-4, 1.5e-3, 1e-6}, {2e-4, 1.5e-3, 0.9e-3 - 6e-5}};
+  for (int i = 0; i < 6; ++i) {
+    dem::Particle p;
+    p.id = i;
+    p.radius_m = r;
+    p.mass_kg = m;
+    p.position_m = {xs[i][0], xs[i][1], xs[i][2]};
+    p.velocity_m_s = {0.01 * i, -0.02 * i, 0.0};
+    ps.push_back(p);
+  }
+  dem::DemSystem s(c, ps);
+  std::vector<double> fx, fy, fz;
+  s.brute_force_forces(fx, fy, fz);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NE(s.fx()[i] * s.fx()[i] + s.fy()[i] * s.fy()[i] + s.fz()[i] * s.fz()[i], 0.0) << i;
+    EXPECT_NEAR(s.fx()[i], fx[i], 1e-12 * std::abs(fx[i]) + 1e-20);
+    EXPECT_NEAR(s.fy()[i], fy[i], 1e-12 * std::abs(fy[i]) + 1e-20);
+    EXPECT_NEAR(s.fz()[i], fz[i], 1e-12 * std::abs(fz[i]) + 1e-20);
+  }
+  const auto b = s.box_lengths();
+  EXPECT_EQ(b[1], 2.3e-3);
+}
+
+TEST(DemBoxPolicy, RejectsANonPositiveEdge) {
+  dem::DemConfig c;
+  c.box_lengths_m = {1e-3, 0.0, 1e-3};
+  c.dt_s = 1e-8;
+  EXPECT_THROW(dem::validate(c), InvalidParameter);
+}
+
+TEST(DemExternalForce, ConstantForceGivesUniformAcceleration) {
+  dem::DemConfig c;
+  c.box_lengths_m = {1e-3, 4e-3, 1e-3};
+  c.dt_s = 1e-6;
+  dem::Particle p;
+  p.radius_m = 32e-6;
+  p.mass_kg = 1e-9;
+  p.position_m = {5e-4, 2e-3, 5e-4};
+  dem::DemSystem s(c, {p});
+  s.set_external_force([](const dem::DemSystem&, double*, double* fy, double*) { fy[0] += -9.81e-9; });
+  s.refresh_forces();
+  for (int k = 0; k < 1000; ++k) s.step();
+  EXPECT_NEAR(s.vy()[0], -9.81 * 1e-3, 1e-15);  // semi-implicit Euler: exact for a constant force
+  // wrapped through the bottom face: y = 2e-3 - g t^2/2 (+ O(dt)) stays in [0, L_y)
+  EXPECT_GE(s.y()[0], 0.0);
+  EXPECT_LT(s.y()[0], 4e-3);
+}
+
+TEST(RiserDem, SpecFromTheSceneBalancesTheWeightAndRefusesBadValues) {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  const auto spec = riser_dem_spec(sc, 0);
+  EXPECT_EQ(spec.grid.cells[0], 25);
+  EXPECT_EQ(spec.grid.cells[1], 112);
+  const double vol = spec.box_m[0] * spec.box_m[1] * spec.box_m[2];
+  const double vs = spec.particles * 3.14159265358979 / 6 * std::pow(spec.diameter_m, 3);
+  EXPECT_NEAR(spec.gas.mean_pressure_gradient[1] * vol,
+              -(spec.gas.density * (vol - vs) + spec.density_kg_m3 * vs) * spec.gravity_m_s2, 1e-12);
+  EXPECT_NEAR(spec.solids_fraction, 0.01, 1e-4);
+  EXPECT_THROW(riser_dem_spec(sc, -3), InvalidParameter);
+  sc.set("riser.averaging_start", 2.0);
+  EXPECT_THROW(riser_dem_spec(sc, 0), InvalidParameter);
+}
+
+TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  sc.set("riser.width", 8 * 128e-6);
+  sc.set("riser.height", 16 * 128e-6);
+  sc.set("riser.solids_fraction", 0.02);
+  sc.set("cohesion.enabled", false);
+  const auto spec = riser_dem_spec(sc, 0);
+  dem::InitialState init;
+  init.particles = spec.particles;
+  init.random_velocity_m_s = 0.0;
+  RiserDem r(spec, dem::random_particles(spec.dem, init, 7));
+  for (int k = 0; k < 20; ++k) r.advance();
+  const auto s = r.sample();
+  EXPECT_LT(s.momentum_balance, 1e-12);
+  EXPECT_LT(s.gas_mass_error, 1e-13);
+  EXPECT_GT(s.slip[0], 0.0);  // the gas flows up past the falling particles
+  // checkpoint round trip continues bit for bit
+  const Json state = r.state();
+  RiserDem q(spec, dem::random_particles(spec.dem, init, 7));
+  q.restore(state);
+  r.advance();
+  q.advance();
+  EXPECT_EQ(r.system().vy(), q.system().vy());
+  EXPECT_EQ(r.gas().velocity(1), q.gas().velocity(1));
+}
