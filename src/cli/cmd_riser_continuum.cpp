@@ -155,10 +155,15 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
       std::cerr << "warning: eps_s = " << format_number(r.eps_s) << ": " << r.fallback_reason
                 << "; the transient's state is reported\n";
 
+  std::string filled;
+  for (const auto& [a, b] : in.filled) filled += (filled.empty() ? "" : " ") + std::to_string(a) + "," + std::to_string(b);
+  if (!f.json && !filled.empty())
+    std::cerr << "note: pairs with no collisions in " << inputs << " filled (docs/theory-riser.md, item 11): " << filled << "\n";
   if (!f.out.empty()) {
     const std::filesystem::path dir(f.out);
     Table t = sweep_table(results, params.sizes);
     t.set_meta("inputs", inputs);
+    if (!filled.empty()) t.set_meta("filled_pairs", filled);
     t.set_meta("stepper", continuum::to_string(params.stepper));
     t.set_meta("solver", continuum::to_string(sopts.solver));
     t.stamp_provenance("cohbench riser-continuum --inputs " + inputs + (sweep ? " --sweep" : " --eps-s " + format_number(eps)) +
@@ -176,10 +181,12 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
       Json arr = Json::array();
       for (const auto& r : results) arr.push_back(result_json(r));
       print_json(Json{{"inputs", inputs}, {"sizes", params.sizes}, {"stepper", continuum::to_string(params.stepper)},
-                      {"solver", continuum::to_string(sopts.solver)}, {"wall_time_s", wall}, {"results", arr}});
+                      {"solver", continuum::to_string(sopts.solver)}, {"wall_time_s", wall}, {"filled_pairs", filled},
+                      {"results", arr}});
     } else {
       Json j = result_json(results.front());
       j["inputs"] = inputs;
+      j["filled_pairs"] = filled;
       j["stepper"] = continuum::to_string(params.stepper);
       j["solver"] = continuum::to_string(sopts.solver);
       j["wall_time_s"] = wall;

@@ -36,7 +36,9 @@ ContinuumInputs parse_continuum_inputs(const Table& table, int sizes, const std:
       throw InvalidParameter(origin + ": missing column '" + names[c] +
                              "' (needs i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m)");
   }
+  const int censored_col = table.column_index("censored");
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::vector<bool>> unobserved(static_cast<std::size_t>(sizes), std::vector<bool>(static_cast<std::size_t>(sizes), false));
   ContinuumInputs in;
   in.origin = origin;
   in.v_a_crit = Eigen::MatrixXd::Constant(sizes, sizes, nan);
@@ -53,6 +55,12 @@ ContinuumInputs parse_continuum_inputs(const Table& table, int sizes, const std:
     const int i = static_cast<int>(di) - 1, j = static_cast<int>(dj) - 1;
     if (!std::isnan(in.d_coll(i, j)))
       throw InvalidParameter(where + ": pair (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") appears twice");
+    if (censored_col >= 0 &&
+        table.rows[r].at(static_cast<std::size_t>(censored_col)).find("no_collisions") != std::string::npos) {
+      unobserved[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = true;
+      in.d_coll(i, j) = in.d_coll(j, i) = 0.0;  // present; filled below
+      continue;
+    }
     const double va = cell_number(table, r, col[2], origin);
     const double vb = cell_number(table, r, col[3], origin);
     const double d = cell_number(table, r, col[4], origin);
@@ -69,6 +77,24 @@ ContinuumInputs parse_continuum_inputs(const Table& table, int sizes, const std:
         throw InvalidParameter(origin + ": pair (i,j) = (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
                                ") is missing: a model with S = " + std::to_string(sizes) +
                                " sizes needs every pair i <= j <= S");
+  // fill the unobserved pairs (model card)
+  for (int i = 0; i < sizes; ++i)
+    for (int j = i; j < sizes; ++j) {
+      if (!unobserved[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)]) continue;
+      if (unobserved[0][0])
+        throw InvalidParameter(origin + ": pair (1,1) has no collisions: no measured diameter to scale the unobserved pairs from");
+      int bi = -1, bj = -1, best = 1 << 30;
+      for (int p = 0; p < sizes; ++p)
+        for (int q = p; q < sizes; ++q) {
+          if (unobserved[static_cast<std::size_t>(p)][static_cast<std::size_t>(q)]) continue;
+          const int dist = std::abs(p - i) + std::abs(q - j);
+          if (dist < best || (dist == best && (p + q > bi + bj || (p + q == bi + bj && p < bi)))) best = dist, bi = p, bj = q;
+        }
+      in.v_a_crit(i, j) = in.v_a_crit(j, i) = in.v_a_crit(bi, bj);
+      in.v_b_crit(i, j) = in.v_b_crit(j, i) = in.v_b_crit(bi, bj);
+      in.d_coll(i, j) = in.d_coll(j, i) = in.d_coll(0, 0) * 0.5 * (std::cbrt(i + 1.0) + std::cbrt(j + 1.0));
+      in.filled.emplace_back(i + 1, j + 1);
+    }
   return in;
 }
 

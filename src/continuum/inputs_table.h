@@ -9,11 +9,22 @@
 //          least the columns i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m (1-based sizes, each pair once
 //          with i <= j; extra columns are ignored). For a model with S sizes every pair with
 //          i <= j <= S must be present; rows with j > S are ignored.
+//   Unobserved pairs: a row whose `censored` column (written by `cohbench extract`) holds
+//          "no_collisions" carries no measurement (v_crit nan, d_coll a zero-count upper bound).
+//          Such pairs are filled, and listed in `filled`: d_ij = d_11 (i^(1/3) + j^(1/3))/2 (the
+//          equivalent-sphere scaling of the measured singlet diameter); v_a,crit and v_b,crit
+//          from the nearest observed pair (smallest |i - i'| + |j - j'|; ties: the larger i' + j',
+//          then the smaller i'). Without a `censored` column a nan is an error, as before.
+//          Why: in a dispersed shear flow pairs of two triplets or larger never meet (the rerun
+//          ensemble of issue 12: 0 collisions for (2,5) and every pair of sizes >= 3); their rates
+//          n_i n_j d_ij^2 are negligible, but the upper bound of d (up to 0.7 m) is not.
 //   Units: SI, as the column names say.
 #pragma once
 #include <Eigen/Dense>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/table.h"
 
@@ -25,6 +36,7 @@ struct ContinuumInputs {
   Eigen::MatrixXd v_b_crit;  ///< v_b,crit,ij [m/s] >= 0 (+inf: no breakage)  [Kellogg2023, Eq. (19)]
   Eigen::MatrixXd d_coll;    ///< d_ij [m] > 0  [Kellogg2023, Eq. (17)]
   std::string origin;        ///< file name or "built-in"
+  std::vector<std::pair<int, int>> filled;  ///< 1-based pairs (i <= j) filled as unobserved (see above)
   int sizes() const { return static_cast<int>(d_coll.rows()); }
 };
 
