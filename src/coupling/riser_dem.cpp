@@ -321,8 +321,10 @@ void RiserDem::finish(double dt_c) {
   gas_.set_momentum_source(m.src);
   coupling_s_ += seconds_since(t0);
   const auto t1 = Clock::now();
-  gas_.step(dt_c);
+  const auto st = gas_.step(dt_c);
   gas_s_ += seconds_since(t1);
+  cg_total_ += st.pressure_iterations;
+  cg_max_ = std::max(cg_max_, st.pressure_iterations);
   m.dt_prev = dt_c;
   m.dt_last = dt_c;
 }

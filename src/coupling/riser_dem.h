@@ -134,6 +134,8 @@ class RiserDem {
   std::int64_t dem_steps() const { return sys_->steps(); }
   std::int64_t gas_steps() const { return gas_.steps(); }
   double gas_seconds() const { return gas_s_; }
+  std::int64_t pressure_iterations() const { return cg_total_; }  ///< CG iterations summed over the gas steps
+  int max_pressure_iterations() const { return cg_max_; }         ///< of one gas step
   double coupling_seconds() const { return coupling_s_; }
 
   Json state() const;
@@ -149,6 +151,8 @@ class RiserDem {
   struct Impl;
   std::shared_ptr<Impl> impl_;  // coupling state (kernels, per-particle arrays)
   double gas_s_ = 0, coupling_s_ = 0;
+  std::int64_t cg_total_ = 0;
+  int cg_max_ = 0;
 };
 
 struct RiserDemOptions {

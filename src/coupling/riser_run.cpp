@@ -361,6 +361,9 @@ class RiserRun {
     s["drag_fraction"] = spec_.drag_fraction == DragFraction::Mean ? "mean" : "local";
     s["frozen_particles"] = spec_.frozen;
     s["dem_steps"] = riser_->dem_steps();
+    s["pressure_iterations_per_gas_step"] =
+        riser_->gas_steps() > 0 ? static_cast<double>(riser_->pressure_iterations()) / riser_->gas_steps() : 0.0;
+    s["pressure_iterations_max"] = riser_->max_pressure_iterations();
     s["gas_steps"] = riser_->gas_steps();
     const auto& c = riser_->system().cost();
     s["cost_s"] = {{"pairs", c.forces_s},
