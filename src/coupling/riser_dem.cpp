@@ -459,6 +459,8 @@ Json RiserDem::state() const {
   j["dt_prev"] = m.dt_prev;
   j["dt_last"] = m.dt_last;
   j["k_last"] = m.k_last;
+  j["pressure_iterations"] = cg_total_;
+  j["pressure_iterations_max"] = cg_max_;
   return j;
 }
 
@@ -474,6 +476,8 @@ void RiserDem::restore(const Json& j) {
   m.dt_prev = j.at("dt_prev").get<double>();
   m.dt_last = j.at("dt_last").get<double>();
   m.k_last = j.at("k_last").get<int>();
+  cg_total_ = j.at("pressure_iterations").get<std::int64_t>();
+  cg_max_ = j.at("pressure_iterations_max").get<int>();
   sys_->set_state(dem::dem_state_from_json(j.at("dem")));
 }
 
