@@ -11,6 +11,7 @@
 #include "coupling/riser_dem.h"
 #include "coupling/self_response.h"
 #include "dem/system.h"
+#include "kinetic/drag_bso.h"
 #include "scene/scene.h"
 
 using namespace cohbench;
@@ -209,6 +210,18 @@ TEST(RiserDem, SpecFromTheSceneBalancesTheWeightAndRefusesBadValues) {
   EXPECT_THROW(riser_dem_spec(sc, -3), InvalidParameter);
   sc.set("riser.averaging_start", 2.0);
   EXPECT_THROW(riser_dem_spec(sc, 0), InvalidParameter);
+}
+
+TEST(RiserDem, HomogeneousSlipSolvesItsForceBalanceAtAnyFraction) {
+  const auto spec = riser_dem_spec(scene::Scene::embedded(scene::kRiserScene), 0);
+  const double vp = 3.14159265358979 / 6 * std::pow(spec.diameter_m, 3);
+  const double net = vp * (spec.density_kg_m3 - spec.gas.density) * spec.gravity_m_s2 * (1 - spec.solids_fraction);
+  for (double phi : {0.0, 0.01, 0.02, 0.3, 0.55}) {  // 0.3, 0.55: the Stokes slip is no upper bound there
+    const double s = homogeneous_slip(spec, phi);
+    const double F = kinetic::bso_drag(phi, kinetic::bso_reynolds(spec.gas.density, spec.gas.viscosity, phi, s, spec.diameter_m)).F;
+    EXPECT_NEAR(kinetic::bso_particle_drag_coefficient(spec.gas.viscosity, phi, spec.diameter_m, F) * s, net, 1e-9 * net) << phi;
+  }
+  EXPECT_THROW(homogeneous_slip(spec, 0.7), InvalidParameter);
 }
 
 TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {

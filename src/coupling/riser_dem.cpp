@@ -161,10 +161,12 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
   });
 }
 
-double RiserDem::homogeneous_slip(double phi) const {
-  const double d = spec_.diameter_m, mu = spec_.gas.viscosity, rho = spec_.gas.density;
+double homogeneous_slip(const RiserDemSpec& spec, double phi) {
+  require_in_range("homogeneous_slip: phi", phi, Range::closed_open(0.0, 0.64), "-");
+  const double d = spec.diameter_m, mu = spec.gas.viscosity, rho = spec.gas.density;
   const double vp = kPi / 6.0 * d * d * d;
-  const double net = vp * (spec_.density_kg_m3 - rho) * spec_.gravity_m_s2 * (1.0 - spec_.solids_fraction);
+  // the force the drag must carry: V_p (rho_s - rho_g) g V_g / V (the weight less the mean gradient)
+  const double net = vp * (spec.density_kg_m3 - rho) * spec.gravity_m_s2 * (1.0 - spec.solids_fraction);
   if (net <= 0.0) return 0.0;
   struct P {
     double d, mu, rho, net, phi;
@@ -173,14 +175,20 @@ double RiserDem::homogeneous_slip(double phi) const {
   f.function = [](double s, void* v) {
     const auto* q = static_cast<const P*>(v);
     const double re = kinetic::bso_reynolds(q->rho, q->mu, q->phi, s, q->d);
-    const double F = kinetic::bso_drag(q->phi, re).F;
+    const double F = kinetic::bso_drag(q->phi, re).F;  // App. A
     return kinetic::bso_particle_drag_coefficient(q->mu, q->phi, q->d, F) * s - q->net;
   };
   f.params = &par;
-  const double stokes = net / (3.0 * kPi * mu * d);
+  // bracket [0, hi]: f(0) = -net < 0; widen hi from the Stokes slip until the drag exceeds net
+  // ((1 - phi)^2 F < 1 is possible at large phi, where the Stokes slip is not an upper bound)
+  double hi = net / (3.0 * kPi * mu * d);
+  for (int k = 0; k < 60 && f.function(hi, &par) <= 0.0; ++k) hi *= 2.0;
+  if (!(f.function(hi, &par) > 0.0))
+    throw NumericalFailure("homogeneous_slip: no slip up to " + format_number(hi) + " m/s carries the weight at phi = " +
+                           format_number(phi));
   gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  gsl_root_fsolver_set(solver, &f, 0.0, stokes);
-  double root = stokes;
+  gsl_root_fsolver_set(solver, &f, 0.0, hi);
+  double root = hi;
   for (int it = 0; it < 200; ++it) {
     gsl_root_fsolver_iterate(solver);
     root = gsl_root_fsolver_root(solver);

@@ -87,6 +87,12 @@ struct RiserDemSpec {
 /// Throws InvalidParameter.
 RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override = 0);
 
+/// The slip [m/s] of a homogeneous suspension at solids fraction phi in [0, 0.64) under the run's
+/// force balance, 3 pi mu d (1 - phi)^2 F(phi, Re(s)) s = V_p (rho_s - rho_g) g V_g / V (App. A;
+/// GSL Brent): the steady momentum balance (Eq. 20) of the continuum with singlets only; phi = 0
+/// is the isolated sphere's terminal slip. A function of the spec alone.
+double homogeneous_slip(const RiserDemSpec& spec, double phi);
+
 /// One sample of the observers.
 struct RiserSample {
   double t_s = 0;
@@ -124,11 +130,8 @@ class RiserDem {
   std::array<double, 2> mean_drag_y() const;
   /// The isolated-sphere terminal slip of App. A's drag under this run's forces [m/s]:
   /// 3 pi mu d F(0, Re(s)) s = V_p (rho_s - rho_g) g V_g / V (GSL Brent root).
-  double isolated_terminal_slip() const { return homogeneous_slip(0.0); }
-  /// The slip of a homogeneous suspension at solids fraction phi under the same force balance,
-  /// 3 pi mu d (1 - phi)^2 F(phi, Re(s)) s = V_p (rho_s - rho_g) g V_g / V [m/s]: the steady
-  /// momentum balance (Eq. 20) of the continuum with singlets only (the non-cohesive reference).
-  double homogeneous_slip(double phi) const;
+  double isolated_terminal_slip() const { return coupling::homogeneous_slip(spec_, 0.0); }
+  double homogeneous_slip(double phi) const { return coupling::homogeneous_slip(spec_, phi); }
   /// Mean interstitial gas velocity (gas momentum / gas mass) [m/s], computed frame.
   std::array<double, 3> mean_gas_velocity() const;
   std::int64_t dem_steps() const { return sys_->steps(); }

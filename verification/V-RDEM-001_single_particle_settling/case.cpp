@@ -50,11 +50,8 @@ Run settle(const std::array<double, 3>& frac, double duration, bool correction, 
   p.mass_kg = spec.density_kg_m3 * 3.14159265358979 / 6 * std::pow(spec.diameter_m, 3);
   // a cell centre is at (i + 1/2) h: frac = 0.5 puts it on a centre, 0 on a face
   p.position_m = {(3 + frac[0]) * kH, (10 + frac[1]) * kH, (5 + frac[2]) * kH};
-  coupling::RiserDem r(spec, {p});
-  const double st = r.isolated_terminal_slip();
-  {  // start at the terminal velocity: a fresh system with it
-    p.velocity_m_s = {0.0, -st, 0.0};
-  }
+  const double st = coupling::homogeneous_slip(spec, 0.0);
+  p.velocity_m_s = {0.0, -st, 0.0};  // start at the terminal velocity
   coupling::RiserDem q(spec, {p});
   // and the gas moving so that the mixture momentum is zero (the frame of every riser run)
   q.set_uniform_gas_velocity({0.0, p.mass_kg * st / q.gas().total_mass(), 0.0});
