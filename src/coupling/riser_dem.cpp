@@ -372,6 +372,7 @@ RiserSample RiserDem::sample() const {
   std::vector<double> v2(static_cast<std::size_t>(S), 0.0), count(static_cast<std::size_t>(S), 0.0);
   std::vector<std::array<double, 3>> vcom(agg.count());
   std::size_t above = 0;
+  double v_above = 0.0;  // sum over the particles in agglomerates above S of their agglomerate's v_y
   for (std::size_t c = 0; c < agg.count(); ++c) {
     std::array<double, 3> v{0.0, 0.0, 0.0};
     for (auto p : agg.members[c]) {
@@ -383,6 +384,7 @@ RiserSample RiserDem::sample() const {
     const std::size_t sz = agg.members[c].size();
     if (sz > static_cast<std::size_t>(S)) {
       above += sz;
+      v_above += k * v[1];
       continue;
     }
     auto& q = vsum[sz - 1];
@@ -411,6 +413,14 @@ RiserSample RiserDem::sample() const {
     s.flux_total += s.flux[k];
   }
   s.phi_above = static_cast<double>(above) / static_cast<double>(n);
+  // The same particles counted once more: those above S, and all of them straight from the
+  // particle velocities (sum_i J_i + J_above = J_all is a bookkeeping check of figure4).
+  s.flux_above = spec_.density_kg_m3 * spec_.solids_fraction * (v_above / static_cast<double>(n) + s.phi_above * shift);
+  {
+    double vy = 0.0;
+    for (std::size_t i = 0; i < n; ++i) vy += sys_->vy()[i];
+    s.flux_all = spec_.density_kg_m3 * spec_.solids_fraction * (vy / static_cast<double>(n) + shift);
+  }
   // particle temperatures by axis about the particles' mean velocity
   std::array<double, 3> mean{0.0, 0.0, 0.0}, sq{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {

@@ -97,7 +97,9 @@ double homogeneous_slip(const RiserDemSpec& spec, double phi);
 struct RiserSample {
   double t_s = 0;
   std::vector<double> phi, flux, theta, slip, u;  ///< per size 1..S (flux J_i [kg/(m^2 s)], u_i reported frame)
-  double phi_above = 0, flux_total = 0, u_gas = 0;  ///< u_gas: computed frame [m/s]
+  double phi_above = 0, flux_total = 0, u_gas = 0;  ///< u_gas: computed frame [m/s]; flux_total = sum_i<=S J_i
+  double flux_above = 0;                    ///< J of the particles in agglomerates above S [kg/(m^2 s)]
+  double flux_all = 0;                      ///< rho_s eps_s <v_y> over all particles, reported frame [kg/(m^2 s)]
   std::array<double, 3> theta_axes{};       ///< theta_x, theta_y, theta_z of the particles [m^2/s^2]
   double momentum_balance = 0;              ///< |P_gas + P_s + pending|_y / (|P_gas| + |P_s|)_y [-]
   double momentum_total_y = 0;              ///< P_gas + P_s + pending, y [kg m/s]

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -32,6 +33,7 @@ Json sample_json(const RiserSample& s) {
   j["t"] = s.t_s;
   j["phi"] = s.phi, j["flux"] = s.flux, j["theta"] = s.theta, j["slip"] = s.slip, j["u"] = s.u;
   j["phi_above"] = s.phi_above, j["flux_total"] = s.flux_total, j["u_gas"] = s.u_gas;
+  j["flux_above"] = s.flux_above, j["flux_all"] = s.flux_all;
   j["theta_axes"] = s.theta_axes;
   j["momentum_balance"] = s.momentum_balance, j["momentum_total_y"] = s.momentum_total_y;
   j["gas_mass_error"] = s.gas_mass_error;
@@ -50,6 +52,11 @@ RiserSample sample_from_json(const Json& j) {
   s.phi_above = j.at("phi_above").get<double>();
   s.flux_total = j.at("flux_total").get<double>();
   s.u_gas = j.at("u_gas").get<double>();
+  // added after the first riser checkpoints: NaN when an older checkpoint lacks them
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto num = [&](const char* key) { return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : nan; };
+  s.flux_above = num("flux_above");
+  s.flux_all = num("flux_all");
   s.theta_axes = j.at("theta_axes").get<std::array<double, 3>>();
   s.momentum_balance = j.at("momentum_balance").get<double>();
   s.momentum_total_y = j.at("momentum_total_y").get<double>();
@@ -80,7 +87,7 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
   for (int i = 1; i <= S; ++i) o << ",theta_" << i << "_m2_s2";
   for (int i = 1; i <= S; ++i) o << ",slip_" << i << "_m_s";
   o << ",u_gas_computed_m_s,theta_x_m2_s2,theta_y_m2_s2,theta_z_m2_s2,momentum_total_y_kg_m_s,momentum_balance,"
-       "gas_mass_error,ke_solids_J,ke_gas_J,drag_power_W,dem_steps_per_gas_step\n";
+       "gas_mass_error,ke_solids_J,ke_gas_J,drag_power_W,dem_steps_per_gas_step,J_above_S_kg_m2_s,J_all_kg_m2_s\n";
   for (const auto& r : rows) {
     o << fmt(r.t_s);
     for (double v : r.phi) o << ',' << fmt(v);
@@ -93,7 +100,7 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
     for (double v : r.theta_axes) o << ',' << fmt(v);
     o << ',' << fmt(r.momentum_total_y) << ',' << fmt(r.momentum_balance) << ',' << fmt(r.gas_mass_error) << ','
       << fmt(r.kinetic_energy_solids) << ',' << fmt(r.kinetic_energy_gas) << ',' << fmt(r.drag_power) << ','
-      << r.dem_steps_per_gas_step << "\n";
+      << r.dem_steps_per_gas_step << ',' << fmt(r.flux_above) << ',' << fmt(r.flux_all) << "\n";
   }
   return o.str();
 }
@@ -313,6 +320,13 @@ class RiserRun {
     auto jt = stat([](const RiserSample& r) { return r.flux_total; });
     s["total_entrainment_kg_m2_s"] = jt.first;
     s["total_entrainment_stderr_kg_m2_s"] = jt.second;
+    // all particles (above S included): the total Figure 4 compares with the continuum's
+    auto ja = stat([](const RiserSample& r) { return r.flux_all; });
+    auto jab = stat([](const RiserSample& r) { return r.flux_above; });
+    s["total_entrainment_all_kg_m2_s"] = ja.first;
+    s["total_entrainment_all_stderr_kg_m2_s"] = ja.second;
+    s["entrainment_above_S_kg_m2_s"] = jab.first;
+    s["entrainment_above_S_stderr_kg_m2_s"] = jab.second;
     s["slip_velocity_m_s"] = slip;
     s["slip_velocity_stderr_m_s"] = slip_se;
     s["theta_m2_s2"] = theta;

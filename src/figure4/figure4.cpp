@@ -1,0 +1,610 @@
+// cohbench figure4 — DEM riser vs continuum riser (Kellogg et al. 2023, Fig. 4). See figure4.h.
+#include "figure4/figure4.h"
+
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "continuum/inputs_table.h"
+#include "continuum/riser_solver.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/validate.h"
+#include "coupling/riser_dem.h"
+#include "dem/checkpoint.h"
+
+namespace cohbench::figure4 {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Clock = std::chrono::steady_clock;
+
+bool user_set(const std::vector<std::string>& user, const std::string& key) {
+  return std::find(user.begin(), user.end(), key) != user.end();
+}
+
+std::string eps_label(double eps) {
+  std::ostringstream o;
+  o << "eps_" << eps;  // shortest form of the sweep values: eps_0.0075
+  return o.str();
+}
+
+std::filesystem::path run_dir(const Options& opt, double eps, int k) {
+  return opt.out_dir / "dem" / eps_label(eps) / ("r" + std::to_string(k));
+}
+
+/// The run's scene: the depth scene at this eps_s.
+scene::Scene run_scene(const scene::Scene& depth, double eps) {
+  scene::Scene s = depth;
+  s.set("riser.solids_fraction", eps, "figure4");
+  s.validate();
+  return s;
+}
+
+/// A run folder must be empty or hold a run of this scene, seed and replicate (checked for every
+/// run before any work starts).
+void check_existing(const scene::Scene& sc, const Options& opt, int k, const std::filesystem::path& dir) {
+  const auto path = dir / dem::kCheckpointFile;
+  if (!std::filesystem::exists(path)) return;
+  const Json cp = Json::parse(read_file(path));
+  if (cp.value("format", std::string()) != coupling::kRiserCheckpointFormat)
+    throw InvalidParameter("figure4: " + path.string() + " is not a riser-dem checkpoint; move it away or use another --out");
+  scene::Scene saved = scene::Scene::embedded(cp.at("scene_name").get<std::string>());
+  saved.apply_toml(cp.at("scene_toml").get<std::string>(), path.string());
+  const bool same = saved.to_toml() == sc.to_toml() && cp.at("seed").get<std::uint64_t>() == opt.seed &&
+                    cp.at("replicate").get<int>() == k && cp.at("particles_override").get<int>() == 0;
+  if (!same)
+    throw InvalidParameter("figure4: " + dir.string() + " holds a riser-dem run of another scene, seed or replicate (this depth, " +
+                           "seed " + std::to_string(opt.seed) + ", replicate " + std::to_string(k) +
+                           " expected); move it away or use another --out");
+}
+
+Estimate point_estimate(const std::vector<double>& means, const std::vector<double>& stderrs, int blocks) {
+  Estimate e;
+  const std::size_t r = means.size();
+  if (r == 0) return {kNaN, kNaN, kNaN};
+  if (r == 1) {
+    const double h = t95(blocks - 1) * stderrs[0];
+    return {means[0], means[0] - h, means[0] + h};
+  }
+  double m = 0;
+  for (double v : means) m += v;
+  m /= static_cast<double>(r);
+  double var = 0;
+  for (double v : means) var += (v - m) * (v - m);
+  var /= static_cast<double>(r - 1);
+  const double h = t95(static_cast<int>(r) - 1) * std::sqrt(var / static_cast<double>(r));
+  return {m, m - h, m + h};
+}
+
+double num_or_nan(const Json& j) { return j.is_number() ? j.get<double>() : kNaN; }
+
+/// The DEM point of one eps_s from its finished runs.
+DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, int sizes, int blocks, double target) {
+  DemPoint d;
+  d.eps_s = eps;
+  d.replicates = static_cast<int>(dirs.size());
+  const std::size_t S = static_cast<std::size_t>(sizes);
+  std::vector<std::vector<double>> phi(S), phi_se(S), j(S), j_se(S), slip(S), theta(S);
+  std::vector<double> jt, jt_se, js, js_se, above, above_se;
+  for (const auto& dir : dirs) {
+    const Json s = Json::parse(read_file(dir / "summary.json"));
+    d.particles = s.at("particles").get<int>();
+    d.simulated_time_s = s.at("simulated_time_s").get<double>();
+    d.window_start_s = s.at("averaging_window_s").at(0).get<double>();
+    d.wall_s += s.at("wall_s").get<double>();
+    d.steady = d.steady && s.at("steady").get<bool>();
+    d.momentum_balance_error = std::max(d.momentum_balance_error, s.at("momentum_balance_error").get<double>());
+    d.gas_mass_error = std::max(d.gas_mass_error, s.at("gas_mass_error").get<double>());
+    for (std::size_t i = 0; i < S; ++i) {
+      phi[i].push_back(s.at("phi").at(i).get<double>());
+      phi_se[i].push_back(s.at("phi_stderr").at(i).get<double>());
+      j[i].push_back(s.at("entrainment_kg_m2_s").at(i).get<double>());
+      j_se[i].push_back(s.at("entrainment_stderr_kg_m2_s").at(i).get<double>());
+      slip[i].push_back(num_or_nan(s.at("slip_velocity_m_s").at(i)));
+      theta[i].push_back(num_or_nan(s.at("theta_m2_s2").at(i)));
+    }
+    if (!s.contains("total_entrainment_all_kg_m2_s"))
+      throw InvalidParameter("figure4: " + (dir / "summary.json").string() +
+                             " has no total_entrainment_all_kg_m2_s (a run made before figure4 existed); rerun it");
+    jt.push_back(s.at("total_entrainment_all_kg_m2_s").get<double>());
+    jt_se.push_back(s.at("total_entrainment_all_stderr_kg_m2_s").get<double>());
+    js.push_back(s.at("total_entrainment_kg_m2_s").get<double>());
+    js_se.push_back(s.at("total_entrainment_stderr_kg_m2_s").get<double>());
+    above.push_back(s.at("fraction_above_S").get<double>());
+    above_se.push_back(s.at("fraction_above_S_stderr").get<double>());
+    d.run_dirs.push_back(dir.string());
+    // bookkeeping over the window's samples (the checkpoint holds every sample)
+    const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
+    for (const auto& c : cp.at("run_commits"))
+      if (std::find(d.run_commits.begin(), d.run_commits.end(), c.get<std::string>()) == d.run_commits.end())
+        d.run_commits.push_back(c.get<std::string>());
+    for (const auto& row : cp.at("rows")) {
+      if (row.at("t").get<double>() < d.window_start_s) continue;
+      double sum_phi = row.at("phi_above").get<double>(), sum_j = num_or_nan(row.at("flux_above"));
+      const double j_all = num_or_nan(row.at("flux_all"));
+      for (std::size_t i = 0; i < S; ++i) {
+        const double p = row.at("phi").at(i).get<double>(), f = row.at("flux").at(i).get<double>();
+        const double u = row.at("u").at(i).get<double>(), sl = row.at("slip").at(i).get<double>();
+        sum_phi += p;
+        sum_j += f;
+        if (p > 0) d.max_frame_error = std::max(d.max_frame_error, std::abs((target - u) - sl) / target);
+      }
+      d.max_particle_count_error = std::max(d.max_particle_count_error, std::abs(sum_phi - 1.0));
+      const double scale = std::max(std::abs(j_all), 1e-300);
+      d.max_flux_count_error = std::max(d.max_flux_count_error, std::abs(sum_j - j_all) / scale);
+    }
+  }
+  for (std::size_t i = 0; i < S; ++i) {
+    d.phi.push_back(point_estimate(phi[i], phi_se[i], blocks));
+    d.entrainment.push_back(point_estimate(j[i], j_se[i], blocks));
+    double sm = 0, tm = 0;
+    int ns = 0, nt = 0;
+    for (double v : slip[i])
+      if (std::isfinite(v)) sm += v, ++ns;
+    for (double v : theta[i])
+      if (std::isfinite(v)) tm += v, ++nt;
+    d.slip.push_back(ns > 0 ? sm / ns : kNaN);
+    d.theta.push_back(nt > 0 ? tm / nt : kNaN);
+  }
+  d.total_entrainment = point_estimate(jt, jt_se, blocks);
+  d.total_entrainment_sizes = point_estimate(js, js_se, blocks);
+  d.fraction_above_S = point_estimate(above, above_se, blocks);
+  return d;
+}
+
+/// J_i = rho_s eps_s phi_i u_i on the DEM side, from the rows (needs rho_s eps_s).
+void dem_flux_definition(DemPoint& d, const std::vector<std::filesystem::path>& dirs, double rho_eps, double target) {
+  for (const auto& dir : dirs) {
+    const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
+    for (const auto& row : cp.at("rows")) {
+      if (row.at("t").get<double>() < d.window_start_s) continue;
+      for (std::size_t i = 0; i < row.at("phi").size(); ++i) {
+        const double p = row.at("phi").at(i).get<double>(), f = row.at("flux").at(i).get<double>();
+        const double u = row.at("u").at(i).get<double>();
+        d.max_flux_definition_error = std::max(d.max_flux_definition_error, std::abs(f - rho_eps * p * u) / (rho_eps * target));
+      }
+    }
+  }
+}
+
+ContinuumPoint continuum_point(const continuum::RiserResult& r, double rho_s, double target) {
+  ContinuumPoint c;
+  c.eps_s = r.eps_s;
+  const int S = static_cast<int>(r.phi.size());
+  double sum = 0;
+  for (int i = 0; i < S; ++i) {
+    c.phi.push_back(r.phi(i));
+    c.entrainment.push_back(r.entrainment(i));
+    c.theta.push_back(r.theta(i));
+    c.u.push_back(r.u(i));
+    sum += r.phi(i);
+    const double rho_eps = rho_s * r.eps_s;
+    c.max_flux_definition_error =
+        std::max(c.max_flux_definition_error, std::abs(r.entrainment(i) - rho_eps * r.phi(i) * r.u(i)) / (rho_eps * target));
+  }
+  c.phi_sum_error = std::abs(sum - 1.0);
+  c.total_entrainment = r.total_entrainment;
+  c.u_gas = r.u_gas;
+  c.frame_shift = r.frame_shift;
+  c.mass_conservation_error = r.mass_conservation_error;
+  c.steady_residual = r.steady_residual;
+  c.solver_used = r.solver_used;
+  return c;
+}
+
+Point compare(DemPoint d, ContinuumPoint c) {
+  Point p;
+  const std::size_t S = d.phi.size();
+  p.total_entrainment_rel_error =
+      d.total_entrainment.value != 0 ? c.total_entrainment / d.total_entrainment.value - 1.0 : kNaN;
+  p.total_in_ci = c.total_entrainment >= d.total_entrainment.lo && c.total_entrainment <= d.total_entrainment.hi;
+  for (std::size_t i = 0; i < S; ++i) {
+    p.phi_ratio.push_back(d.phi[i].value > 0 ? std::optional<double>(c.phi[i] / d.phi[i].value) : std::nullopt);
+    p.entrainment_ratio.push_back(d.entrainment[i].value != 0 ? std::optional<double>(c.entrainment[i] / d.entrainment[i].value)
+                                                              : std::nullopt);
+    p.phi_in_ci.push_back(c.phi[i] >= d.phi[i].lo && c.phi[i] <= d.phi[i].hi);
+  }
+  p.dem = std::move(d);
+  p.continuum = std::move(c);
+  return p;
+}
+
+Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+Json num_json(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+}  // namespace
+
+const char* to_string(Depth d) {
+  switch (d) {
+    case Depth::Quick: return "quick";
+    case Depth::Default: return "default";
+    case Depth::Full: return "full";
+  }
+  return "?";
+}
+
+double t95(int dof) {
+  if (dof < 1) return kNaN;
+  return gsl_cdf_tdist_Pinv(0.975, static_cast<double>(dof));
+}
+
+std::filesystem::path default_inputs() {
+  return std::filesystem::path(COHBENCH_SOURCE_DIR) / "reference-data" / "full-ensemble-continuum-inputs.csv";
+}
+
+scene::Scene depth_scene(scene::Scene s, Depth d, const std::vector<std::string>& user_keys) {
+  const std::string origin = std::string("figure4 --") + to_string(d);
+  auto set = [&](const std::string& key, double v) {
+    if (!user_set(user_keys, key)) s.set(key, v, origin);
+  };
+  const double cell = s.real("riser.grid_ratio") * s.real("particle.diameter");
+  if (d != Depth::Full) {  // the `riser-dem --quick` box: 12 x 56 x 12 cells of 2 d_1
+    set("riser.width", 12 * cell);
+    set("riser.height", 56 * cell);
+  }
+  if (d == Depth::Quick) {
+    set("riser.duration", 0.05);
+    set("riser.averaging_start", 0.03);
+    set("riser.output_interval", 5e-4);
+    set("riser.checkpoint_interval", 0.01);
+  } else if (d == Depth::Default) {
+    set("riser.duration", 1.0);
+    set("riser.averaging_start", 0.5);
+    set("riser.checkpoint_interval", 0.05);
+  }
+  s.validate();
+  return s;
+}
+
+Result run(const scene::Scene& riser_scene, const Options& opt, const std::vector<std::string>& user_keys,
+           ProgressSink* progress) {
+  const auto t0 = Clock::now();
+  require(!opt.out_dir.empty(), "--out", "(empty)", "must name the output folder");
+  require_in_range("--replicates", opt.replicates, Range::closed(1, 1000));
+  require_in_range("--jobs", opt.jobs, Range::closed(0, 4096));
+  const scene::Scene depth = depth_scene(riser_scene, opt.depth, user_keys);
+  const std::vector<double> eps = opt.eps_values.empty() ? depth.reals("riser.solids_fraction_sweep") : opt.eps_values;
+  for (double e : eps) require_in_range("eps_s", e, Range::open(0.0, 0.64));
+  // Everything that can be refused is checked before the first run: the inputs table, the
+  // continuum parameters and every existing run folder.
+  const continuum::RiserParams params = continuum::riser_params(riser_scene);
+  const std::filesystem::path inputs = opt.inputs.empty() ? default_inputs() : opt.inputs;
+  const continuum::ContinuumInputs in = continuum::read_continuum_inputs(inputs, params.sizes);
+  struct Job {
+    double eps;
+    int k;
+    std::filesystem::path dir;
+    scene::Scene sc;
+  };
+  std::vector<Job> jobs;
+  for (double e : eps) {
+    const scene::Scene sc = run_scene(depth, e);
+    for (int k = 0; k < opt.replicates; ++k) {
+      Job j{e, k, run_dir(opt, e, k), sc};
+      check_existing(j.sc, opt, k, j.dir);
+      jobs.push_back(std::move(j));
+    }
+  }
+  std::filesystem::create_directories(opt.out_dir);
+
+  // The DEM runs, one per worker, each single-threaded.
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = std::max(1, std::min<int>(static_cast<int>(jobs.size()), opt.jobs > 0 ? opt.jobs : hw));
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex mu;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t q = next++; q < jobs.size(); q = next++) {
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (failure) return;
+      }
+      try {
+        const Job& j = jobs[q];
+        coupling::RiserDemOptions o;
+        o.seed = opt.seed;
+        o.replicate = j.k;
+        o.threads = 1;
+        o.out_dir = j.dir;
+        if (std::filesystem::exists(j.dir / dem::kCheckpointFile))
+          coupling::resume_riser_dem(j.dir, o);  // a finished run returns at once
+        else
+          coupling::run_riser_dem(j.sc, o);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mu);  // the sink is not thread-safe
+      report_progress(progress, 0.95 * static_cast<double>(++done) / static_cast<double>(jobs.size()), "figure4: DEM runs");
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // The continuum at the same eps_s.
+  const auto tc = Clock::now();
+  const auto cont = continuum::solve_sweep(params, in, eps, continuum::SteadyOptions{}, nullptr);
+  Result res;
+  res.continuum_wall_s = std::chrono::duration<double>(Clock::now() - tc).count();
+  res.depth = opt.depth;
+  res.inputs = inputs.string();
+  for (const auto& [a, b] : in.filled) res.filled_pairs.push_back(std::to_string(a) + "," + std::to_string(b));
+  res.sizes = params.sizes;
+  res.target_gas_velocity_m_s = params.target_gas_velocity;
+  const int blocks = static_cast<int>(depth.integer("riser.summary_blocks"));
+  for (std::size_t q = 0; q < eps.size(); ++q) {
+    std::vector<std::filesystem::path> dirs;
+    for (int k = 0; k < opt.replicates; ++k) dirs.push_back(run_dir(opt, eps[q], k));
+    DemPoint d = dem_point(eps[q], dirs, params.sizes, blocks, params.target_gas_velocity);
+    // rho_s eps_s of the run (N rounded: the spec's eps_s, as the run's J uses)
+    const auto spec = coupling::riser_dem_spec(run_scene(depth, eps[q]));
+    dem_flux_definition(d, dirs, spec.density_kg_m3 * spec.solids_fraction, params.target_gas_velocity);
+    res.points.push_back(compare(std::move(d), continuum_point(cont[q], params.rho_s, params.target_gas_velocity)));
+  }
+  double worst = 0;
+  for (const auto& p : res.points) {
+    if (std::isfinite(p.total_entrainment_rel_error))
+      res.max_total_rel_error = std::max(res.max_total_rel_error, std::abs(p.total_entrainment_rel_error));
+    for (std::size_t i = 0; i < p.phi_ratio.size(); ++i) {
+      const auto& r = p.phi_ratio[i];
+      if (!r || !(*r > 0) || !std::isfinite(*r)) continue;
+      if (std::abs(std::log(*r)) > worst || !res.worst_phi_ratio) {
+        worst = std::abs(std::log(*r));
+        res.worst_phi_ratio = *r;
+        res.worst_phi_eps_s = p.dem.eps_s;
+        res.worst_phi_size = static_cast<int>(i) + 1;
+      }
+    }
+  }
+  res.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  // Outputs (atomic writes).
+  const std::string gen = std::string("cohbench figure4 --") + to_string(opt.depth) + " --out " + opt.out_dir.string() +
+                          " --inputs " + inputs.string();
+  for (auto [name, t] : {std::pair<const char*, Table>{"figure4_dem.csv", dem_table(res)},
+                         std::pair<const char*, Table>{"figure4_continuum.csv", continuum_table(res)},
+                         std::pair<const char*, Table>{"figure4_errors.csv", errors_table(res)}}) {
+    t.stamp_provenance(gen);
+    t.write(opt.out_dir / name);
+  }
+  write_file_atomic(opt.out_dir / "figure4.json", to_json(res).dump(2) + "\n");
+  if (opt.plots) {
+    write_file_atomic(opt.out_dir / "figure4.gp", gnuplot_script(res.sizes));
+    if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+      const std::string cmd = "cd '" + opt.out_dir.string() + "' && gnuplot figure4.gp >/dev/null 2>&1";
+      if (std::system(cmd.c_str()) != 0)
+        throw NumericalFailure("figure4: gnuplot failed on " + (opt.out_dir / "figure4.gp").string());
+    }
+  }
+  report_progress(progress, 1.0, "figure4");
+  return res;
+}
+
+Table dem_table(const Result& r) {
+  Table t;
+  const int S = r.sizes;
+  t.add_column("eps_s", "-");
+  for (int k = 1; k <= S; ++k)
+    for (const char* s : {"", "_lo", "_hi"}) t.add_column("phi_" + std::to_string(k) + s, "-", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k)
+    for (const char* s : {"", "_lo", "_hi"}) t.add_column("J_" + std::to_string(k) + s + "_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  for (const char* s : {"", "_lo", "_hi"}) t.add_column(std::string("J_total") + s + "_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  for (const char* s : {"", "_lo", "_hi"}) t.add_column(std::string("fraction_above_S") + s, "-", 1e-6, 1e-10);
+  t.add_column("J_total_sizes_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("slip_" + std::to_string(k) + "_m_s", "m/s", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("theta_" + std::to_string(k) + "_m2_s2", "m^2/s^2", 1e-6, 1e-14);
+  t.add_column("replicates", "-");
+  t.add_column("particles", "-");
+  t.add_column("steady", "-");
+  t.add_column("simulated_time_s", "s");
+  t.add_column("window_start_s", "s");
+  t.add_column("wall_s", "s", 1e9, 1e9);  // cost, not a result
+  for (const auto& p : r.points) {
+    const auto& d = p.dem;
+    std::vector<double> row{d.eps_s};
+    for (const auto& e : d.phi) row.insert(row.end(), {e.value, e.lo, e.hi});
+    for (const auto& e : d.entrainment) row.insert(row.end(), {e.value, e.lo, e.hi});
+    row.insert(row.end(), {d.total_entrainment.value, d.total_entrainment.lo, d.total_entrainment.hi});
+    row.insert(row.end(), {d.fraction_above_S.value, d.fraction_above_S.lo, d.fraction_above_S.hi});
+    row.push_back(d.total_entrainment_sizes.value);
+    row.insert(row.end(), d.slip.begin(), d.slip.end());
+    row.insert(row.end(), d.theta.begin(), d.theta.end());
+    row.insert(row.end(), {static_cast<double>(d.replicates), static_cast<double>(d.particles), d.steady ? 1.0 : 0.0,
+                           d.simulated_time_s, d.window_start_s, d.wall_s});
+    t.add_row(row);
+  }
+  t.set_meta("figure4_depth", to_string(r.depth));
+  t.set_meta("inputs", r.inputs);
+  std::string commits;
+  for (const auto& p : r.points)
+    for (const auto& c : p.dem.run_commits)
+      if (commits.find(c) == std::string::npos) commits += (commits.empty() ? "" : " ") + c;
+  t.set_meta("run_commits", commits);
+  t.set_meta("interval", "95 % Student-t: over the summary's block means (1 replicate) or over replicates");
+  t.set_meta("J_total", "all particles (agglomerates above S included); J_total_sizes = sum over sizes 1..S");
+  return t;
+}
+
+Table continuum_table(const Result& r) {
+  Table t;
+  const int S = r.sizes;
+  t.add_column("eps_s", "-");
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k), "-", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("J_" + std::to_string(k) + "_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  t.add_column("J_total_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("u_" + std::to_string(k) + "_m_s", "m/s", 1e-6, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("theta_" + std::to_string(k) + "_m2_s2", "m^2/s^2", 1e-6, 1e-14);
+  t.add_column("u_gas_m_s", "m/s", 1e-9, 1e-12);
+  t.add_column("frame_shift_m_s", "m/s", 1e-6, 1e-10);
+  t.add_column("mass_conservation_error", "-", 0, 1e-9);
+  t.add_column("steady_residual", "1/s", 0, 1e-6);
+  for (const auto& p : r.points) {
+    const auto& c = p.continuum;
+    std::vector<double> row{c.eps_s};
+    row.insert(row.end(), c.phi.begin(), c.phi.end());
+    row.insert(row.end(), c.entrainment.begin(), c.entrainment.end());
+    row.push_back(c.total_entrainment);
+    row.insert(row.end(), c.u.begin(), c.u.end());
+    row.insert(row.end(), c.theta.begin(), c.theta.end());
+    row.insert(row.end(), {c.u_gas, c.frame_shift, c.mass_conservation_error, c.steady_residual});
+    t.add_row(row);
+  }
+  t.set_meta("inputs", r.inputs);
+  std::string filled;
+  for (const auto& f : r.filled_pairs) filled += (filled.empty() ? "" : " ") + f;
+  if (!filled.empty()) t.set_meta("filled_pairs", filled);
+  return t;
+}
+
+Table errors_table(const Result& r) {
+  Table t;
+  const int S = r.sizes;
+  t.add_column("eps_s", "-");
+  t.add_column("J_total_rel_error", "-", 1e-6, 1e-9);
+  t.add_column("J_total_in_dem_ci", "-");
+  for (int k = 1; k <= S; ++k) t.add_column("phi_ratio_" + std::to_string(k), "-", 1e-6, 1e-9);
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k) + "_in_dem_ci", "-");
+  for (int k = 1; k <= S; ++k) t.add_column("J_ratio_" + std::to_string(k), "-", 1e-6, 1e-9);
+  t.add_column("dem_fraction_above_S", "-", 1e-6, 1e-10);
+  for (const auto& p : r.points) {
+    std::vector<double> row{p.dem.eps_s, p.total_entrainment_rel_error, p.total_in_ci ? 1.0 : 0.0};
+    for (const auto& x : p.phi_ratio) row.push_back(x ? *x : kNaN);
+    for (bool b : p.phi_in_ci) row.push_back(b ? 1.0 : 0.0);
+    for (const auto& x : p.entrainment_ratio) row.push_back(x ? *x : kNaN);
+    row.push_back(p.dem.fraction_above_S.value);
+    t.add_row(row);
+  }
+  t.set_meta("max_total_rel_error", format_number(r.max_total_rel_error));
+  t.set_meta("worst_phi_ratio", r.worst_phi_ratio ? format_number(*r.worst_phi_ratio) + " (eps_s " +
+                                                        format_number(r.worst_phi_eps_s) + ", size " +
+                                                        std::to_string(r.worst_phi_size) + ")"
+                                                  : "none");
+  return t;
+}
+
+Json to_json(const Result& r) {
+  Json results = Json::array();
+  auto ci = [](const Estimate& e) { return Json::array({num_json(e.lo), num_json(e.hi)}); };
+  for (const auto& p : r.points) {
+    const auto& d = p.dem;
+    const auto& c = p.continuum;
+    Json phi = Json::array(), phi_ci = Json::array(), j = Json::array(), j_ci = Json::array(), slip = Json::array(),
+         theta = Json::array();
+    for (std::size_t i = 0; i < d.phi.size(); ++i) {
+      phi.push_back(d.phi[i].value), phi_ci.push_back(ci(d.phi[i]));
+      j.push_back(d.entrainment[i].value), j_ci.push_back(ci(d.entrainment[i]));
+      slip.push_back(num_json(d.slip[i])), theta.push_back(num_json(d.theta[i]));
+    }
+    Json dem{{"phi", phi},
+             {"phi_ci", phi_ci},
+             {"entrainment_kg_m2_s", j},
+             {"entrainment_ci_kg_m2_s", j_ci},
+             {"total_entrainment_kg_m2_s", d.total_entrainment.value},
+             {"total_ci", ci(d.total_entrainment)},
+             {"total_entrainment_sizes_kg_m2_s", d.total_entrainment_sizes.value},
+             {"fraction_above_S", d.fraction_above_S.value},
+             {"fraction_above_S_ci", ci(d.fraction_above_S)},
+             {"slip_velocity_m_s", slip},
+             {"theta_m2_s2", theta},
+             {"replicates", d.replicates},
+             {"particles", d.particles},
+             {"steady", d.steady},
+             {"simulated_time_s", d.simulated_time_s},
+             {"averaging_window_s", Json::array({d.window_start_s, d.simulated_time_s})},
+             {"wall_s", d.wall_s},
+             {"run_dirs", d.run_dirs},
+             {"run_commits", d.run_commits},
+             {"bookkeeping",
+              {{"max_particle_count_error", d.max_particle_count_error},
+               {"max_flux_count_error", d.max_flux_count_error},
+               {"max_flux_definition_error", d.max_flux_definition_error},
+               {"max_frame_error", d.max_frame_error},
+               {"momentum_balance_error", d.momentum_balance_error},
+               {"gas_mass_error", d.gas_mass_error}}}};
+    Json cont{{"phi", c.phi},
+              {"entrainment_kg_m2_s", c.entrainment},
+              {"total_entrainment_kg_m2_s", c.total_entrainment},
+              {"u_m_s", c.u},
+              {"theta_m2_s2", c.theta},
+              {"u_gas_m_s", c.u_gas},
+              {"frame_shift_m_s", c.frame_shift},
+              {"mass_conservation_error", c.mass_conservation_error},
+              {"phi_sum_error", c.phi_sum_error},
+              {"max_flux_definition_error", c.max_flux_definition_error},
+              {"steady_residual", c.steady_residual},
+              {"solver_used", c.solver_used}};
+    Json ratio = Json::array(), jratio = Json::array(), inci = Json::array();
+    for (std::size_t i = 0; i < p.phi_ratio.size(); ++i) {
+      ratio.push_back(opt_json(p.phi_ratio[i]));
+      jratio.push_back(opt_json(p.entrainment_ratio[i]));
+      inci.push_back(static_cast<bool>(p.phi_in_ci[i]));
+    }
+    results.push_back(Json{{"eps_s", d.eps_s},
+                           {"dem", dem},
+                           {"continuum", cont},
+                           {"total_entrainment_rel_error", num_json(p.total_entrainment_rel_error)},
+                           {"phi_ratio", ratio},
+                           {"entrainment_ratio", jratio},
+                           {"phi_in_dem_ci", inci},
+                           {"total_in_dem_ci", p.total_in_ci}});
+  }
+  Json j{{"results", results},
+         {"max_total_rel_error", r.max_total_rel_error},
+         {"worst_phi_ratio", opt_json(r.worst_phi_ratio)},
+         {"depth", to_string(r.depth)},
+         {"inputs", r.inputs},
+         {"filled_pairs", r.filled_pairs},
+         {"sizes", r.sizes},
+         {"target_gas_velocity_m_s", r.target_gas_velocity_m_s},
+         {"wall_s", r.wall_s},
+         {"continuum_wall_s", r.continuum_wall_s}};
+  if (r.worst_phi_ratio) j["worst_phi_ratio_at"] = Json{{"eps_s", r.worst_phi_eps_s}, {"size", r.worst_phi_size}};
+  return j;
+}
+
+std::string gnuplot_script(int S) {
+  // Columns of figure4_dem.csv (1-based): eps 1; phi_k 3k-1 (lo 3k, hi 3k+1); J_k 3S+3k-1;
+  // J_total 6S+2 (lo +1, hi +2). figure4_continuum.csv: phi_k 1+k, J_k S+1+k, J_total 2S+2.
+  std::ostringstream g;
+  g << "# Figure 4 (Kellogg et al. 2023): DEM (points, 95 % intervals) and continuum (lines).\n"
+       "# Written by cohbench figure4; run `gnuplot figure4.gp` in this folder.\n"
+       "set terminal pngcairo size 900,640 enhanced font 'Sans,10'\n"
+       "set datafile separator ','\nset datafile commentschars '#'\n"
+       "set key outside right noenhanced\nset xlabel 'total solids fraction {/Symbol e}_s'\n"
+       "set offsets graph 0.03, graph 0.03, 0, 0\n"
+       "S = "
+    << S
+    << "\n"
+       "lo(x) = x > 0 ? x : 1e-6\n"
+       "set output 'figure4a.png'\nset title '(a) fraction of particles in each size'\n"
+       "set ylabel '{/Symbol f}_i'\nset logscale y\nset format y '10^{%L}'\n"
+       "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*k-1)):(lo(column(3*k))):(column(3*k+1)) "
+       "with yerrorbars lc k pt 7 title sprintf('DEM i = %d', k), \\\n"
+       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(1+k)) with lines lc k lw 2 "
+       "title sprintf('continuum i = %d', k)\n"
+       "unset logscale y\n"
+       "set output 'figure4b.png'\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n"
+       "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*S+3*k-1)):(column(3*S+3*k)):(column(3*S+3*k+1)) "
+       "with yerrorbars lc k pt 7 title sprintf('DEM J_%d', k), \\\n"
+       "     'figure4_dem.csv' using 1:(column(6*S+2)):(column(6*S+3)):(column(6*S+4)) with yerrorbars lc rgb 'black' "
+       "pt 5 title 'DEM J total', \\\n"
+       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(S+1+k)) with lines lc k lw 2 "
+       "title sprintf('continuum J_%d', k), \\\n"
+       "     'figure4_continuum.csv' using 1:(column(2*S+2)) with lines lc rgb 'black' lw 2 title 'continuum J total'\n";
+  return g.str();
+}
+
+}  // namespace cohbench::figure4

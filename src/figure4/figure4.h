@@ -1,0 +1,144 @@
+// cohbench figure4 — the paper's central comparison (Kellogg et al. 2023, Fig. 4, Sec. 3.2): the
+// DEM riser (src/coupling, Eqs. 29-31) against the continuum riser (src/continuum, Eqs. 8-28) fed
+// with the DEM-extracted inputs table, at each eps_s of the riser scene's sweep.
+//
+// Model card
+//   DEM side: `riser-dem` runs (run_riser_dem / resume_riser_dem, the code path of the CLI), one
+//     per (eps_s, replicate), in DIR/dem/eps_<X>/r<K>; a finished run of the same scene, seed and
+//     replicate is reused, an unfinished one resumed from its checkpoint, anything else refused
+//     before any work starts. One run per worker thread, each run single-threaded (docs/theory-
+//     riser-dem.md section 6: one eps_s per core is the split that scales).
+//   Depths (the riser scene, then these keys unless the user set them):
+//     quick   — 12 x 56 x 12 cells (the `riser-dem --quick` box), 0.05 s, window [0.03, 0.05] s:
+//               bookkeeping in minutes, not a steady state;
+//     default — the same reduced box for 1 s, window [0.5, 1] s (about 25 min on 2 cores);
+//     full    — the Table 3 box for riser.duration (1 s), window [riser.averaging_start, end].
+//   DEM statistics per eps_s: with one replicate, the summary's block mean and a Student-t 95 %
+//     interval from its riser.summary_blocks block means; with R >= 2 replicates, the mean of the
+//     replicate means and a Student-t 95 % interval over replicates.
+//   Total entrainment: the DEM's is that of ALL particles (rho_s eps_s <v_y>, agglomerates above S
+//     included: `total_entrainment_all_kg_m2_s`), the continuum's sum_i J_i (it has no body above S).
+//   Continuum side: solve_sweep (direct steady solve, transient fallback) of the same scene at the
+//     same eps_s with the inputs table (default reference-data/full-ensemble-continuum-inputs.csv).
+//   Both sides report velocities in the frame where the mean gas velocity is
+//     riser.target_gas_velocity (Table 3, 0.515 m/s).
+//   Metrics: total_entrainment_rel_error = J_c / J_d - 1; phi_ratio_i = phi_c,i / phi_d,i (null
+//     where the DEM has none); worst_phi_ratio = the ratio farthest from 1 in |ln r|.
+//   Units: SI (J in kg/(m^2 s)).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/json.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "core/table.h"
+#include "scene/scene.h"
+
+namespace cohbench::figure4 {
+
+enum class Depth { Quick, Default, Full };
+const char* to_string(Depth d);
+
+/// The riser scene of a depth: s with the depth's box, duration and window (keys the user set,
+/// listed in user_keys, are kept).
+scene::Scene depth_scene(scene::Scene s, Depth d, const std::vector<std::string>& user_keys = {});
+
+struct Options {
+  Depth depth = Depth::Default;
+  std::filesystem::path out_dir;            ///< DIR (runs in DIR/dem, figures and tables in DIR)
+  std::filesystem::path inputs;             ///< continuum inputs table
+  std::vector<double> eps_values;           ///< empty: riser.solids_fraction_sweep
+  int replicates = 1;                       ///< DEM replicates per eps_s, >= 1
+  int jobs = 0;                             ///< concurrent DEM runs (0: hardware threads)
+  std::uint64_t seed = kDefaultSeed;
+  bool plots = true;                        ///< write figure4.gp (and PNGs when gnuplot exists)
+};
+
+/// A DEM estimate: value and the two ends of its 95 % interval.
+struct Estimate {
+  double value = 0, lo = 0, hi = 0;
+};
+
+struct DemPoint {
+  double eps_s = 0;
+  int replicates = 0, particles = 0;
+  std::vector<Estimate> phi, entrainment;   ///< per size 1..S [-], [kg/(m^2 s)]
+  Estimate total_entrainment;               ///< all particles [kg/(m^2 s)]
+  Estimate total_entrainment_sizes;         ///< sum_i<=S J_i (the riser-dem key total_entrainment_kg_m2_s)
+  Estimate fraction_above_S;
+  std::vector<double> slip, theta;          ///< per size (NaN where absent) [m/s], [m^2/s^2]
+  bool steady = true;                       ///< every replicate's criterion held
+  double simulated_time_s = 0;
+  double window_start_s = 0;
+  double wall_s = 0;                        ///< summed over replicates (each run's own cost)
+  std::vector<std::string> run_dirs, run_commits;
+  // Bookkeeping over every sample of every replicate's averaging window (V-FIG4-001):
+  double max_particle_count_error = 0;      ///< |sum_i phi_i + phi_above - 1|
+  double max_flux_count_error = 0;          ///< |sum_i J_i + J_above - J_all| / max(|J_all|, rho_s eps_s g tau-free scale)
+  double max_flux_definition_error = 0;     ///< |J_i - rho_s eps_s phi_i u_i| / (rho_s eps_s u_target)
+  double max_frame_error = 0;               ///< |(u_target - u_i) - slip_i| / u_target (the shift is the gas's)
+  double momentum_balance_error = 0, gas_mass_error = 0;
+};
+
+struct ContinuumPoint {
+  double eps_s = 0;
+  std::vector<double> phi, entrainment, theta, u;
+  double total_entrainment = 0, u_gas = 0, frame_shift = 0;
+  double mass_conservation_error = 0, steady_residual = 0;
+  double phi_sum_error = 0;                 ///< |sum_i phi_i - 1|
+  double max_flux_definition_error = 0;     ///< |J_i - rho_s eps_s phi_i u_i| / (rho_s eps_s u_target)
+  std::string solver_used;
+};
+
+struct Point {
+  DemPoint dem;
+  ContinuumPoint continuum;
+  double total_entrainment_rel_error = 0;   ///< J_c / J_d - 1 (all DEM particles)
+  std::vector<std::optional<double>> phi_ratio, entrainment_ratio;  ///< continuum / DEM per size
+  std::vector<bool> phi_in_ci;              ///< continuum phi_i inside the DEM interval
+  bool total_in_ci = false;
+};
+
+struct Result {
+  Depth depth = Depth::Default;
+  std::string inputs;
+  std::vector<std::string> filled_pairs;
+  int sizes = 5;
+  double target_gas_velocity_m_s = 0.515;
+  std::vector<Point> points;
+  double max_total_rel_error = 0;           ///< max |total_entrainment_rel_error|
+  std::optional<double> worst_phi_ratio;    ///< farthest from 1 in |ln r| (none if no finite ratio)
+  double worst_phi_eps_s = 0;
+  int worst_phi_size = 0;
+  double wall_s = 0, continuum_wall_s = 0;
+};
+
+/// Runs (reuses, resumes) the DEM runs and the continuum, and compares them. riser_scene: the
+/// riser scene as the user gave it (depth_scene is applied here; user_keys as there). Writes, in
+/// opt.out_dir: figure4_dem.csv, figure4_continuum.csv, figure4_errors.csv, figure4.json,
+/// figure4.gp and (with gnuplot) figure4a.png and figure4b.png. Throws InvalidParameter before any
+/// work for bad options or a run folder of another scene; NumericalFailure from either side.
+Result run(const scene::Scene& riser_scene, const Options& opt, const std::vector<std::string>& user_keys = {},
+           ProgressSink* progress = nullptr);
+
+/// The --json document of issue 14 (plus extra keys).
+Json to_json(const Result& r);
+/// The tables behind the figure (each with provenance stamped by the caller or by run()).
+Table dem_table(const Result& r);
+Table continuum_table(const Result& r);
+Table errors_table(const Result& r);
+/// gnuplot script drawing figure4a.png (phi_i vs eps_s) and figure4b.png (J_i, J_total vs eps_s)
+/// from figure4_dem.csv and figure4_continuum.csv.
+std::string gnuplot_script(int sizes);
+
+/// The default inputs table (the shipped ensemble table).
+std::filesystem::path default_inputs();
+
+/// Two-sided 95 % Student-t half-width factor for dof degrees of freedom (GSL).
+double t95(int dof);
+
+}  // namespace cohbench::figure4
