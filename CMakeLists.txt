@@ -134,7 +134,7 @@ file(GLOB CASE_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/
 foreach(dir ${CASE_DIRS})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/case.cpp)
     get_filename_component(dirname ${dir} NAME)
-    string(REGEX MATCH "^V-[A-Z]+-[0-9]+" case_id ${dirname})
+    string(REGEX MATCH "^V-[A-Z][A-Z0-9]*-[0-9]+" case_id ${dirname})
     set(labels verification)
     if(EXISTS ${dir}/LABELS)
       file(STRINGS ${dir}/LABELS extra)

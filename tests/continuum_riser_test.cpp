@@ -12,6 +12,7 @@
 #include "continuum/population_balance.h"
 #include "continuum/riser_solver.h"
 #include "core/error.h"
+#include "kinetic/drag_bso.h"
 
 using namespace cohbench;
 using namespace cohbench::continuum;
@@ -343,4 +344,68 @@ TEST(ContinuumRiserSteady, AbsorbingTZeroStateIsRejected) {
   } catch (const NumericalFailure& e) {
     EXPECT_NE(std::string(e.what()).find("absorbing"), std::string::npos) << e.what();
   }
+}
+
+// The open choices figure4's explanation study runs (issue 14 item 3): each does what its key says,
+// and each keeps mass and momentum conserved.
+TEST(ContinuumRiser, OpenChoicesDoWhatTheirKeysSay) {
+  RiserParams p;
+  p.eps_s = 0.01;  // on App. A's branch switch
+  const auto in = read_continuum_inputs(kSample, 5);
+  const RiserRhs base(p, in);
+  const double N0 = base.primaries_per_volume();
+  Eigen::VectorXd n(5), u(5), th(5);
+  n << 0.4, 0.1, 0.05, 0.03, 0.02;
+  n *= N0 / (0.4 + 0.2 + 0.15 + 0.12 + 0.1);
+  u << 0.2, 0.1, 0.0, -0.1, -0.3;
+  th << 2e-3, 1e-3, 8e-4, 5e-4, 4e-4;
+  const std::vector<double> z = base.state_from_primitives(n, u, th, 0.6);
+  auto terms_of = [&](const RiserParams& q) {
+    const RiserRhs rhs(q, in);
+    std::vector<double> dz(z.size());
+    RiserTerms t;
+    rhs(z.data(), dz.data(), 0.0, &t);
+    double dm = 0;
+    for (int k = 0; k < 5; ++k) dm += (k + 1) * dz[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(dm, 0.0, 1e-13);
+    return t;
+  };
+  const RiserTerms t0 = terms_of(p);
+  // like pairs as printed: every i-i kernel doubled, the unlike ones unchanged
+  RiserParams q = p;
+  q.like_pairs_distinct = false;
+  const RiserTerms t1 = terms_of(q);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double f = i == j ? 2.0 : 1.0;
+      EXPECT_NEAR(t1.beta(i, j), f * t0.beta(i, j), 1e-12 * std::abs(t0.beta(i, j))) << i << "," << j;
+      EXPECT_NEAR(t1.alpha(i, j), f * t0.alpha(i, j), 1e-12 * std::abs(t0.alpha(i, j))) << i << "," << j;
+    }
+  // no birth/death energy: that term is zero, the momentum it moves is not
+  q = p;
+  q.birth_death_energy = false;
+  const RiserTerms t2 = terms_of(q);
+  EXPECT_GT(t0.birth_energy.cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(t2.birth_energy.cwiseAbs().sum(), 0.0);
+  EXPECT_EQ(t2.birth_momentum, t0.birth_momentum);
+  // dense branch at eps_s = 0.01: App. A's F just above the switch, at each size's own Re
+  q = p;
+  q.drag_dense_at_switch = true;
+  const RiserTerms t3 = terms_of(q);
+  const double up = std::nextafter(0.01, 1.0);
+  // F jumps at the switch on the low-Re branches; both branches share F2 + F3 Re above their
+  // transition, so the larger bodies (higher Re here) may see no jump
+  EXPECT_GT(t3.k_gas(0), 1.05 * t0.k_gas(0));
+  for (int i = 0; i < 5; ++i) {
+    const double slip = 0.6 - u(i), di = p.d1 * std::cbrt(i + 1.0);
+    const double f_dense = kinetic::bso_drag(up, kinetic::bso_reynolds(p.rho_g, p.mu_g, up, slip, di)).F;
+    const double f_dilute = kinetic::bso_drag(0.01, kinetic::bso_reynolds(p.rho_g, p.mu_g, 0.01, slip, di)).F;
+    EXPECT_GE(f_dense, f_dilute) << i;
+    EXPECT_NEAR(t3.k_gas(i) / t0.k_gas(i), f_dense / f_dilute, 1e-9) << i;
+  }
+  // and nowhere else
+  p.eps_s = 0.0125;
+  q = p;
+  q.drag_dense_at_switch = true;
+  EXPECT_EQ(terms_of(q).k_gas, terms_of(p).k_gas);
 }

@@ -29,7 +29,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   CommonFlags f;
   OptionParser p(
       "cohbench figure4 --out DIR [--quick|--full] [--inputs TABLE] [--replicates K] [--jobs N] [--eps-s X ...] "
-      "[--no-plots] [--json]",
+      "[--input-samples B] [--no-plots] [--json]",
       "Runs (or reuses, or resumes) the DEM riser (`riser-dem`) at each eps_s of riser.solids_fraction_sweep,\n"
       "one run per core, and the continuum riser (`riser-continuum`) at the same eps_s with TABLE (default:\n"
       "reference-data/full-ensemble-continuum-inputs.csv, the shipped DEM ensemble). Depths:\n"
@@ -44,19 +44,22 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
       f, kOptAll);
   bool full = false, no_plots = false;
   std::string inputs;
-  int replicates = 1, jobs = 0;
+  int replicates = 1, jobs = 0, samples = 200;
   std::vector<double> eps;
   p.options().add_options()("full", po::bool_switch(&full), "the paper's box and time (hours)")(
       "inputs", po::value<std::string>(&inputs)->value_name("TABLE"), "continuum-inputs CSV (default: the shipped ensemble table)")(
       "replicates", po::value<int>(&replicates)->value_name("K"), "DEM replicates per eps_s (default 1)")(
       "jobs", po::value<int>(&jobs)->value_name("N"), "concurrent DEM runs, one thread each (default: all cores)")(
       "eps-s", po::value<std::vector<double>>(&eps)->multitoken()->value_name("X ..."),
-      "these eps_s instead of riser.solids_fraction_sweep")("no-plots", po::bool_switch(&no_plots), "skip figure4.gp and the PNGs");
+      "these eps_s instead of riser.solids_fraction_sweep")(
+      "input-samples", po::value<int>(&samples)->value_name("B"),
+      "samples of the inputs' 95 % intervals pushed through the continuum (default 200; 0: none)")("no-plots", po::bool_switch(&no_plots), "skip figure4.gp and the PNGs");
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (f.out.empty()) throw UsageError("figure4 needs --out DIR");
   if (f.quick && full) throw UsageError("figure4: give at most one of --quick and --full");
   if (vm.count("replicates")) require_in_range("--replicates", replicates, Range::closed(1, 1000));
+  if (vm.count("input-samples")) require_in_range("--input-samples", samples, Range::closed(0, 100000));
   if (vm.count("jobs")) require_in_range("--jobs", jobs, Range::closed(0, 4096));
   for (double e : eps) require_in_range("--eps-s", e, Range::open(0.0, 0.64));
   scene::Scene sc = load_scene(f, scene::kRiserScene);
@@ -73,6 +76,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   o.jobs = jobs;
   o.seed = f.seed;
   o.plots = !no_plots;
+  o.input_samples = samples;
   TtyProgress progress(progress_wanted(f));
   const figure4::Result r = figure4::run(sc, o, user, progress.enabled() ? &progress : nullptr);
   progress.finish();

@@ -85,6 +85,9 @@ RiserParams riser_params(const scene::Scene& sc) {
   p.gas_gravity = sc.choice("continuum.gas_gravity") == "none" ? GasGravity::None : GasGravity::Consistent;
   p.generation_split = sc.choice("continuum.generation_split") == "equal" ? DragGenerationSplit::Equal
                                                                           : DragGenerationSplit::MassWeighted;
+  p.like_pairs_distinct = sc.choice("continuum.like_pair_counting") == "distinct";
+  p.birth_death_energy = sc.choice("continuum.birth_death_energy") == "carried";
+  p.drag_dense_at_switch = sc.choice("continuum.drag_branch_at_switch") == "dense";
   p.aggregation = sc.boolean("continuum.aggregation");
   p.breakage = sc.boolean("continuum.breakage");
   validate(p);
@@ -172,15 +175,16 @@ void RiserRhs::operator()(const double* z, double* dzdt, double t, RiserTerms* t
   for (int i = 0; i < S; ++i)
     for (int j = i; j < S; ++j) {
       const bool like = i == j;
+      const bool like_half = like && p_.like_pairs_distinct;  // 1/(1 + delta_ij) in omega (docs/conventions.md)
       const double sigma2 = kinetic::relative_velocity_variance(q.theta(i), dof_[i], q.theta(j), dof_[j]);
       const double dcoll = in_.d_coll(i, j);
       const double g0 = gmat[i][j];
       if (p_.aggregation && in_.v_a_crit(i, j) > 0.0)  // [Kellogg2023, Eqs. (15), (17), (18)]
         beta(i, j) = beta(j, i) =
-            kinetic::aggregation_kernel(kinetic::psi_agglomeration(in_.v_a_crit(i, j), sigma2), dcoll, g0, sigma2, like);
+            kinetic::aggregation_kernel(kinetic::psi_agglomeration(in_.v_a_crit(i, j), sigma2), dcoll, g0, sigma2, like_half);
       if (p_.breakage && std::isfinite(in_.v_b_crit(i, j)))  // [Kellogg2023, Eqs. (16), (17), (19)]
         alpha(i, j) = alpha(j, i) =
-            kinetic::breakage_kernel(kinetic::psi_breakage(in_.v_b_crit(i, j), sigma2), dcoll, g0, sigma2, like);
+            kinetic::breakage_kernel(kinetic::psi_breakage(in_.v_b_crit(i, j), sigma2), dcoll, g0, sigma2, like_half);
       // <e_eff>_ij, Eqs. (22)-(26).
       e_eff(i, j) = e_eff(j, i) =
           p_.eeff_lower_limit == kinetic::EeffLowerLimit::Singlet
@@ -227,14 +231,17 @@ void RiserRhs::operator()(const double* z, double* dzdt, double t, RiserTerms* t
                         (k + 1.0) * (1.5 * m1 * q.theta(k) + 0.5 * m1 * (q.u(k) - q.u(0)) * (q.u(k) - q.u(0))));
       }
     }
-  // Gas–solid drag (App. A) with the total solids fraction.
+  if (!p_.birth_death_energy) bene.setZero();  // Eq. (21) as printed: births and deaths carry no T
+  // Gas–solid drag (App. A) with the total solids fraction (at the branch switch 0.01 exactly, the
+  // dense branch's limit phi -> 0.01+ when asked; docs/theory-riser.md item 7).
+  const double phi_drag = p_.drag_dense_at_switch && p_.eps_s == 0.01 ? std::nextafter(0.01, 1.0) : p_.eps_s;
   Eigen::VectorXd kg = Eigen::VectorXd::Zero(S), fgas = Eigen::VectorXd::Zero(S);
   if (p_.gas_drag)
     for (int i = 0; i < S; ++i) {
       const double slip = q.u_g - q.u(i);
-      const double re = kinetic::bso_reynolds(p_.rho_g, p_.mu_g, p_.eps_s, std::abs(slip), d_[i]);
-      const double F = kinetic::bso_drag(p_.eps_s, re).F;
-      kg(i) = kinetic::bso_volumetric_coefficient(p_.mu_g, p_.eps_s, q.eps(i), d_[i], F);
+      const double re = kinetic::bso_reynolds(p_.rho_g, p_.mu_g, phi_drag, std::abs(slip), d_[i]);
+      const double F = kinetic::bso_drag(phi_drag, re).F;
+      kg(i) = kinetic::bso_volumetric_coefficient(p_.mu_g, phi_drag, q.eps(i), d_[i], F);
       fgas(i) = kg(i) * slip;  // [Kellogg2023, Eq. (20)] K_g,i (u_g - u_i)
     }
   Eigen::VectorXd fsol = Eigen::VectorXd::Zero(S), gen = Eigen::VectorXd::Zero(S), coll = Eigen::VectorXd::Zero(S);

@@ -83,6 +83,10 @@ struct RiserParams {
   GasGravity gas_gravity = GasGravity::Consistent;
   DragGenerationSplit generation_split = DragGenerationSplit::MassWeighted;
   kinetic::EeffLowerLimit eeff_lower_limit = kinetic::EeffLowerLimit::Pair;  ///< Eq. (22) lower limit
+  bool like_pairs_distinct = true;     ///< omega_ii with 1/(1 + delta_ii) (docs/conventions.md); false: Eqs. 9-12 as
+                                       ///< printed without it (i-i aggregation and breakage rates doubled)
+  bool birth_death_energy = true;      ///< granular energy carried by births and deaths (docs/theory-riser.md item 3)
+  bool drag_dense_at_switch = false;   ///< App. A at eps_s = 0.01 exactly on the dense branch (phi -> 0.01+)
   double empty_size_weight = 1e-12;    ///< w: regularisation of u_i, theta_i for n_i -> 0, relative to N0 (0, 1e-3]
   // numerics
   Stepper stepper = Stepper::Dopri5;

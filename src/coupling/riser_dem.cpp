@@ -431,6 +431,51 @@ RiserSample RiserDem::sample() const {
     const double mu = mean[static_cast<std::size_t>(a)] / n;
     s.theta_axes[static_cast<std::size_t>(a)] = std::max(0.0, sq[static_cast<std::size_t>(a)] / n - mu * mu);
   }
+  // structure: counts and velocities on bins of 4 x 4 x 4 gas cells (at least one per axis)
+  {
+    std::array<int, 3> nb{};
+    for (int a = 0; a < 3; ++a) nb[static_cast<std::size_t>(a)] = std::max(1, spec_.grid.cells[static_cast<std::size_t>(a)] / 4);
+    const std::size_t B = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
+    std::vector<double> cnt(B, 0.0);
+    std::vector<std::array<double, 3>> vs(B, {0.0, 0.0, 0.0});
+    std::vector<double> v2(B, 0.0);
+    std::vector<double> slab(static_cast<std::size_t>(nb[1]), 0.0);
+    auto bin_of = [&](double x, int a) {
+      const double L = spec_.box_m[static_cast<std::size_t>(a)];
+      int b = static_cast<int>(std::floor(x / L * nb[static_cast<std::size_t>(a)]));
+      return std::clamp(b, 0, nb[static_cast<std::size_t>(a)] - 1);
+    };
+    double vbar[3] = {0.0, 0.0, 0.0}, vv = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int bx = bin_of(sys_->x()[i], 0), by = bin_of(sys_->y()[i], 1), bz = bin_of(sys_->z()[i], 2);
+      const std::size_t b = static_cast<std::size_t>(bx + nb[0] * (by + nb[1] * bz));
+      const double v[3] = {sys_->vx()[i], sys_->vy()[i], sys_->vz()[i]};
+      cnt[b] += 1.0;
+      slab[static_cast<std::size_t>(by)] += 1.0;
+      for (int a = 0; a < 3; ++a) vs[b][static_cast<std::size_t>(a)] += v[a], vbar[a] += v[a];
+      v2[b] += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      vv += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    }
+    const double nn = static_cast<double>(n), mean = nn / static_cast<double>(B);
+    double var = 0.0, within = 0.0, dof = 0.0;
+    for (std::size_t b = 0; b < B; ++b) {
+      var += (cnt[b] - mean) * (cnt[b] - mean);
+      if (cnt[b] >= 2.0) {
+        double m2 = 0.0;
+        for (int a = 0; a < 3; ++a) m2 += vs[b][static_cast<std::size_t>(a)] * vs[b][static_cast<std::size_t>(a)];
+        within += v2[b] - m2 / cnt[b];
+        dof += cnt[b] - 1.0;
+      }
+    }
+    s.dispersion_index = mean > 0.0 ? var / static_cast<double>(B) / mean : 0.0;
+    s.theta_local = dof > 0.0 ? within / (3.0 * dof) : 0.0;
+    const double m2 = vbar[0] * vbar[0] + vbar[1] * vbar[1] + vbar[2] * vbar[2];
+    s.theta_global = n > 1 ? (vv - m2 / nn) / (3.0 * (nn - 1.0)) : 0.0;
+    const double ms = nn / nb[1];
+    double dev = 0.0;
+    for (double c : slab) dev += (c / ms - 1.0) * (c / ms - 1.0);
+    s.axial_rms_over_poisson = ms > 0.0 && nb[1] > 1 ? std::sqrt(dev / nb[1]) / std::sqrt(1.0 / ms) : 0.0;
+  }
   // momentum balance: gas + solids + the pressure impulse the particles are still owed
   const auto pg = gas_.total_momentum();
   const auto ps = sys_->momentum();

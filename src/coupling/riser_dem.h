@@ -101,6 +101,11 @@ struct RiserSample {
   double flux_above = 0;                    ///< J of the particles in agglomerates above S [kg/(m^2 s)]
   double flux_all = 0;                      ///< rho_s eps_s <v_y> over all particles, reported frame [kg/(m^2 s)]
   std::array<double, 3> theta_axes{};       ///< theta_x, theta_y, theta_z of the particles [m^2/s^2]
+  // Structure (docs/theory-figure4.md, "What the continuum assumes"), on bins of 4 x 4 x 4 gas cells:
+  double dispersion_index = 0;              ///< var(count per bin) / mean(count per bin) (1: uniform random)
+  double axial_rms_over_poisson = 0;        ///< rms of phi(y)/phi - 1 over y-slabs of 4 cells / its Poisson value
+  double theta_global = 0;                  ///< sum |v - <v>|^2 / (3 (N - 1)) over all particles [m^2/s^2]
+  double theta_local = 0;                   ///< the same about each bin's own mean velocity (pooled) [m^2/s^2]
   double momentum_balance = 0;              ///< |P_gas + P_s + pending|_y / (|P_gas| + |P_s|)_y [-]
   double momentum_total_y = 0;              ///< P_gas + P_s + pending, y [kg m/s]
   double gas_mass_error = 0;                ///< |m_g - m_g0| / m_g0 [-]

@@ -34,6 +34,8 @@ Json sample_json(const RiserSample& s) {
   j["phi"] = s.phi, j["flux"] = s.flux, j["theta"] = s.theta, j["slip"] = s.slip, j["u"] = s.u;
   j["phi_above"] = s.phi_above, j["flux_total"] = s.flux_total, j["u_gas"] = s.u_gas;
   j["flux_above"] = s.flux_above, j["flux_all"] = s.flux_all;
+  j["dispersion"] = s.dispersion_index, j["axial_rms"] = s.axial_rms_over_poisson;
+  j["theta_global"] = s.theta_global, j["theta_local"] = s.theta_local;
   j["theta_axes"] = s.theta_axes;
   j["momentum_balance"] = s.momentum_balance, j["momentum_total_y"] = s.momentum_total_y;
   j["gas_mass_error"] = s.gas_mass_error;
@@ -57,6 +59,10 @@ RiserSample sample_from_json(const Json& j) {
   auto num = [&](const char* key) { return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : nan; };
   s.flux_above = num("flux_above");
   s.flux_all = num("flux_all");
+  s.dispersion_index = num("dispersion");
+  s.axial_rms_over_poisson = num("axial_rms");
+  s.theta_global = num("theta_global");
+  s.theta_local = num("theta_local");
   s.theta_axes = j.at("theta_axes").get<std::array<double, 3>>();
   s.momentum_balance = j.at("momentum_balance").get<double>();
   s.momentum_total_y = j.at("momentum_total_y").get<double>();
@@ -87,7 +93,8 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
   for (int i = 1; i <= S; ++i) o << ",theta_" << i << "_m2_s2";
   for (int i = 1; i <= S; ++i) o << ",slip_" << i << "_m_s";
   o << ",u_gas_computed_m_s,theta_x_m2_s2,theta_y_m2_s2,theta_z_m2_s2,momentum_total_y_kg_m_s,momentum_balance,"
-       "gas_mass_error,ke_solids_J,ke_gas_J,drag_power_W,dem_steps_per_gas_step,J_above_S_kg_m2_s,J_all_kg_m2_s\n";
+       "gas_mass_error,ke_solids_J,ke_gas_J,drag_power_W,dem_steps_per_gas_step,J_above_S_kg_m2_s,J_all_kg_m2_s,"
+       "dispersion_index,axial_rms_over_poisson,theta_global_m2_s2,theta_local_m2_s2\n";
   for (const auto& r : rows) {
     o << fmt(r.t_s);
     for (double v : r.phi) o << ',' << fmt(v);
@@ -100,7 +107,9 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
     for (double v : r.theta_axes) o << ',' << fmt(v);
     o << ',' << fmt(r.momentum_total_y) << ',' << fmt(r.momentum_balance) << ',' << fmt(r.gas_mass_error) << ','
       << fmt(r.kinetic_energy_solids) << ',' << fmt(r.kinetic_energy_gas) << ',' << fmt(r.drag_power) << ','
-      << r.dem_steps_per_gas_step << ',' << fmt(r.flux_above) << ',' << fmt(r.flux_all) << "\n";
+      << r.dem_steps_per_gas_step << ',' << fmt(r.flux_above) << ',' << fmt(r.flux_all)
+      << ',' << fmt(r.dispersion_index) << ',' << fmt(r.axial_rms_over_poisson) << ',' << fmt(r.theta_global) << ','
+      << fmt(r.theta_local) << "\n";
   }
   return o.str();
 }
@@ -327,6 +336,11 @@ class RiserRun {
     s["total_entrainment_all_stderr_kg_m2_s"] = ja.second;
     s["entrainment_above_S_kg_m2_s"] = jab.first;
     s["entrainment_above_S_stderr_kg_m2_s"] = jab.second;
+    // structure on bins of 4 x 4 x 4 gas cells (RiserSample; docs/theory-figure4.md)
+    s["dispersion_index"] = stat([](const RiserSample& r) { return r.dispersion_index; }).first;
+    s["axial_rms_over_poisson"] = stat([](const RiserSample& r) { return r.axial_rms_over_poisson; }).first;
+    s["theta_global_m2_s2"] = stat([](const RiserSample& r) { return r.theta_global; }).first;
+    s["theta_local_m2_s2"] = stat([](const RiserSample& r) { return r.theta_local; }).first;
     s["slip_velocity_m_s"] = slip;
     s["slip_velocity_stderr_m_s"] = slip_se;
     s["theta_m2_s2"] = theta;

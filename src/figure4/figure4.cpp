@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -21,6 +22,7 @@
 #include "core/validate.h"
 #include "coupling/riser_dem.h"
 #include "dem/checkpoint.h"
+#include "kinetic/success_factors.h"
 
 namespace cohbench::figure4 {
 
@@ -96,6 +98,7 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   const std::size_t S = static_cast<std::size_t>(sizes);
   std::vector<std::vector<double>> phi(S), phi_se(S), j(S), j_se(S), slip(S), theta(S);
   std::vector<double> jt, jt_se, js, js_se, above, above_se;
+  double disp = 0, axial = 0, thg = 0, thl = 0;
   for (const auto& dir : dirs) {
     const Json s = Json::parse(read_file(dir / "summary.json"));
     d.particles = s.at("particles").get<int>();
@@ -122,6 +125,9 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
     js_se.push_back(s.at("total_entrainment_stderr_kg_m2_s").get<double>());
     above.push_back(s.at("fraction_above_S").get<double>());
     above_se.push_back(s.at("fraction_above_S_stderr").get<double>());
+    auto opt = [&](const char* key) { return s.contains(key) ? num_or_nan(s.at(key)) : kNaN; };
+    disp += opt("dispersion_index"), axial += opt("axial_rms_over_poisson");
+    thg += opt("theta_global_m2_s2"), thl += opt("theta_local_m2_s2");
     d.run_dirs.push_back(dir.string());
     // bookkeeping over the window's samples (the checkpoint holds every sample)
     const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
@@ -159,6 +165,8 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   d.total_entrainment = point_estimate(jt, jt_se, blocks);
   d.total_entrainment_sizes = point_estimate(js, js_se, blocks);
   d.fraction_above_S = point_estimate(above, above_se, blocks);
+  const double R = static_cast<double>(dirs.size());
+  d.dispersion_index = disp / R, d.axial_rms_over_poisson = axial / R, d.theta_global = thg / R, d.theta_local = thl / R;
   return d;
 }
 
@@ -219,10 +227,163 @@ Point compare(DemPoint d, ContinuumPoint c) {
   return p;
 }
 
+/// The inputs with every finite interval drawn once (see InputsBand); rows without intervals
+/// (censored, filled, or v_b = inf) are kept.
+Table perturbed_inputs(const Table& t, Rng& rng) {
+  Table out = t;
+  std::normal_distribution<double> z(0.0, 1.0);
+  for (const char* q : {"v_a_crit", "v_b_crit", "d_coll"}) {
+    const std::string unit = std::string(q) == "d_coll" ? "_m" : "_m_s";
+    const int c = t.column_index(std::string(q) + unit), lo = t.column_index(std::string(q) + "_lo" + unit),
+              hi = t.column_index(std::string(q) + "_hi" + unit);
+    if (c < 0 || lo < 0 || hi < 0) continue;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const double v = std::strtod(t.rows[r][static_cast<std::size_t>(c)].c_str(), nullptr);
+      const double a = std::strtod(t.rows[r][static_cast<std::size_t>(lo)].c_str(), nullptr);
+      const double b = std::strtod(t.rows[r][static_cast<std::size_t>(hi)].c_str(), nullptr);
+      const double x = z(rng);  // drawn for every row so that the stream does not depend on the values
+      if (!std::isfinite(v) || !std::isfinite(a) || !std::isfinite(b) || !(v > 0) || a > v || b < v) continue;
+      double w = x < 0 ? v + x * (v - a) / 1.959963984540054 : v + x * (b - v) / 1.959963984540054;
+      w = std::max(w, 1e-3 * v);  // a speed or diameter stays positive
+      out.rows[r][static_cast<std::size_t>(c)] = format_number(w);
+    }
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t k = static_cast<std::size_t>(std::floor(pos));
+  const double f = pos - static_cast<double>(k);
+  return k + 1 < v.size() ? v[k] * (1 - f) + v[k + 1] * f : v[k];
+}
+
 Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 Json num_json(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
+/// Item 3 of issue 14: the continuum's open choices and the inputs' intervals against the DEM.
+void explain(Result& res, const scene::Scene& riser_scene, const continuum::ContinuumInputs& in,
+             const std::filesystem::path& inputs, const std::vector<double>& eps, const Options& opt, int S,
+             const std::vector<continuum::RiserResult>& base) {
+  const std::size_t n = eps.size();
+  // One eps_s: the direct solve from the default root, then from the paper's initial state, then
+  // the auto path (transient warm start) with the simulated time capped at 20 s (see InputsBand).
+  auto solve = [&](const continuum::RiserParams& params, const continuum::ContinuumInputs& inp, std::size_t q) {
+    continuum::RiserParams p = params;
+    p.eps_s = eps[q];
+    p.max_time = std::min(p.max_time, 20.0);
+    const continuum::RiserRhs rhs(p, inp);
+    continuum::SteadyOptions so;
+    so.solver = continuum::SteadySolver::Steady;
+    so.initial_guess = base[q].state;
+    try {
+      return continuum::solve_steady(rhs, so, nullptr);
+    } catch (const NumericalFailure&) {
+    }
+    so.initial_guess.clear();
+    try {
+      return continuum::solve_steady(rhs, so, nullptr);
+    } catch (const NumericalFailure&) {
+    }
+    so.solver = continuum::SteadySolver::Auto;
+    return continuum::solve_steady(rhs, so, nullptr);
+  };
+  for (const auto& ch : open_choices()) {
+    ChoiceResult cr;
+    cr.choice = ch;
+    scene::Scene sc = riser_scene;
+    sc.set_from_assignment(ch.assignment);
+    sc.validate();
+    const continuum::RiserParams params = continuum::riser_params(sc);
+    for (std::size_t q = 0; q < n; ++q) {
+      const auto& d = res.points[q].dem;
+      std::vector<double> phi(static_cast<std::size_t>(S), kNaN);
+      std::vector<std::optional<double>> ratio(static_cast<std::size_t>(S));
+      std::vector<bool> in_ci(static_cast<std::size_t>(S), false);
+      double jt = kNaN;
+      std::string why;
+      try {
+        const auto r = solve(params, in, q);
+        jt = r.total_entrainment;
+        for (int i = 0; i < S; ++i) {
+          const std::size_t k = static_cast<std::size_t>(i);
+          phi[k] = r.phi(i);
+          ratio[k] = d.phi[k].value > 0 ? std::optional<double>(phi[k] / d.phi[k].value) : std::nullopt;
+          in_ci[k] = phi[k] >= d.phi[k].lo && phi[k] <= d.phi[k].hi;
+        }
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+      cr.eps_s.push_back(eps[q]);
+      cr.total_entrainment.push_back(jt);
+      cr.total_rel_error.push_back(jt / d.total_entrainment.value - 1.0);
+      cr.phi.push_back(phi);
+      cr.phi_ratio.push_back(ratio);
+      cr.phi_in_ci.push_back(in_ci);
+      cr.failure.push_back(why);
+    }
+    res.choices.push_back(std::move(cr));
+  }
+  if (opt.input_samples <= 0) return;
+  const Table t = Table::read(inputs);
+  if (t.column_index("v_a_crit_lo_m_s") < 0) {
+    res.inputs_band_note = inputs.string() + " has no interval columns (v_a_crit_lo_m_s, ...): no band";
+    return;
+  }
+  const continuum::RiserParams params = continuum::riser_params(riser_scene);
+  Rng rng = make_rng(opt.seed, 0xf19u);
+  std::vector<std::vector<std::vector<double>>> phi(n, std::vector<std::vector<double>>(static_cast<std::size_t>(S)));
+  std::vector<std::vector<double>> total(n);
+  for (int b = 0; b < opt.input_samples; ++b) {
+    const Table tb = perturbed_inputs(t, rng);
+    const auto inb = continuum::parse_continuum_inputs(tb, S, inputs.string() + " (interval sample)");
+    bool ok = true;
+    for (std::size_t q = 0; q < n; ++q) {
+      try {
+        const auto r = solve(params, inb, q);
+        total[q].push_back(r.total_entrainment);
+        for (int i = 0; i < S; ++i) phi[q][static_cast<std::size_t>(i)].push_back(r.phi(i));
+      } catch (const std::exception& e) {
+        ok = false;  // counted; a point whose steady state is not found is not used
+        if (res.inputs_band_note.empty())
+          res.inputs_band_note = "first failed solve (sample " + std::to_string(b) + ", eps_s " + format_number(eps[q]) + "): " + e.what();
+      }
+    }
+    ++res.inputs_samples;
+    if (!ok) ++res.inputs_failures;
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    InputsBand band;
+    band.eps_s = eps[q];
+    const auto& d = res.points[q].dem;
+    for (int i = 0; i < S; ++i) {
+      const auto& v = phi[q][static_cast<std::size_t>(i)];
+      band.phi_lo.push_back(percentile(v, 0.025));
+      band.phi_hi.push_back(percentile(v, 0.975));
+      const auto& e = d.phi[static_cast<std::size_t>(i)];
+      band.overlaps_dem.push_back(band.phi_hi.back() >= e.lo && band.phi_lo.back() <= e.hi);
+    }
+    band.total_lo = percentile(total[q], 0.025);
+    band.total_hi = percentile(total[q], 0.975);
+    band.total_overlaps_dem = band.total_hi >= d.total_entrainment.lo && band.total_lo <= d.total_entrainment.hi;
+    res.inputs_band.push_back(std::move(band));
+  }
+}
+
 }  // namespace
+
+std::vector<Choice> open_choices() {
+  return {{"generation split 1/2", "continuum.generation_split=equal"},
+          {"gas damping on", "continuum.gas_damping=true"},
+          {"no birth/death energy", "continuum.birth_death_energy=none"},
+          {"Eq. 22 from v_a,crit,1,1", "closures.eeff_lower_limit=singlet"},
+          {"dense drag branch at 0.01", "continuum.drag_branch_at_switch=dense"},
+          {"like pairs as printed", "continuum.like_pair_counting=printed"},
+          {"no gas weight", "continuum.gas_gravity=none"},
+          {"exact r-series", "closures.r_series=exact"}};
+}
 
 const char* to_string(Depth d) {
   switch (d) {
@@ -352,8 +513,15 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     // rho_s eps_s of the run (N rounded: the spec's eps_s, as the run's J uses)
     const auto spec = coupling::riser_dem_spec(run_scene(depth, eps[q]));
     dem_flux_definition(d, dirs, spec.density_kg_m3 * spec.solids_fraction, params.target_gas_velocity);
-    res.points.push_back(compare(std::move(d), continuum_point(cont[q], params.rho_s, params.target_gas_velocity)));
+    Point pt = compare(std::move(d), continuum_point(cont[q], params.rho_s, params.target_gas_velocity));
+    const double va = in.v_a_crit(0, 0);  // Eq. (18) with sigma^2 = 2 theta (like singlets, 3 dof)
+    auto psi = [va](double th) { return th > 0 && std::isfinite(th) ? kinetic::psi_agglomeration(va, 2.0 * th) : kNaN; };
+    pt.psi_a11_continuum = psi(pt.continuum.theta[0]);
+    pt.psi_a11_dem_global = psi(pt.dem.theta_global);
+    pt.psi_a11_dem_local = psi(pt.dem.theta_local);
+    res.points.push_back(std::move(pt));
   }
+  if (opt.explain) explain(res, riser_scene, in, inputs, eps, opt, params.sizes, cont);
   double worst = 0;
   for (const auto& p : res.points) {
     if (std::isfinite(p.total_entrainment_rel_error))
@@ -380,6 +548,16 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     t.stamp_provenance(gen);
     t.write(opt.out_dir / name);
   }
+  if (opt.explain) {
+    Table c = choices_table(res);
+    c.stamp_provenance(gen);
+    c.write(opt.out_dir / "figure4_choices.csv");
+    if (!res.inputs_band.empty()) {
+      Table b = inputs_band_table(res);
+      b.stamp_provenance(gen);
+      b.write(opt.out_dir / "figure4_inputs_band.csv");
+    }
+  }
   write_file_atomic(opt.out_dir / "figure4.json", to_json(res).dump(2) + "\n");
   if (opt.plots) {
     write_file_atomic(opt.out_dir / "figure4.gp", gnuplot_script(res.sizes));
@@ -390,6 +568,28 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     }
   }
   report_progress(progress, 1.0, "figure4");
+  return res;
+}
+
+Result continuum_side(const scene::Scene& riser_scene, const std::filesystem::path& inputs_in, const std::vector<double>& eps_in) {
+  const continuum::RiserParams params = continuum::riser_params(riser_scene);
+  const std::filesystem::path inputs = inputs_in.empty() ? default_inputs() : inputs_in;
+  const continuum::ContinuumInputs in = continuum::read_continuum_inputs(inputs, params.sizes);
+  const std::vector<double> eps = eps_in.empty() ? riser_scene.reals("riser.solids_fraction_sweep") : eps_in;
+  const auto tc = Clock::now();
+  const auto cont = continuum::solve_sweep(params, in, eps, continuum::SteadyOptions{}, nullptr);
+  Result res;
+  res.continuum_wall_s = std::chrono::duration<double>(Clock::now() - tc).count();
+  res.inputs = inputs.string();
+  for (const auto& [a, b] : in.filled) res.filled_pairs.push_back(std::to_string(a) + "," + std::to_string(b));
+  res.sizes = params.sizes;
+  res.target_gas_velocity_m_s = params.target_gas_velocity;
+  for (const auto& c : cont) {
+    Point p;
+    p.dem.eps_s = c.eps_s;
+    p.continuum = continuum_point(c, params.rho_s, params.target_gas_velocity);
+    res.points.push_back(std::move(p));
+  }
   return res;
 }
 
@@ -412,6 +612,10 @@ Table dem_table(const Result& r) {
   t.add_column("simulated_time_s", "s");
   t.add_column("window_start_s", "s");
   t.add_column("wall_s", "s", 1e9, 1e9);  // cost, not a result
+  t.add_column("dispersion_index", "-", 1e-6, 1e-10);
+  t.add_column("axial_rms_over_poisson", "-", 1e-6, 1e-10);
+  t.add_column("theta_global_m2_s2", "m^2/s^2", 1e-6, 1e-14);
+  t.add_column("theta_local_m2_s2", "m^2/s^2", 1e-6, 1e-14);
   for (const auto& p : r.points) {
     const auto& d = p.dem;
     std::vector<double> row{d.eps_s};
@@ -423,7 +627,8 @@ Table dem_table(const Result& r) {
     row.insert(row.end(), d.slip.begin(), d.slip.end());
     row.insert(row.end(), d.theta.begin(), d.theta.end());
     row.insert(row.end(), {static_cast<double>(d.replicates), static_cast<double>(d.particles), d.steady ? 1.0 : 0.0,
-                           d.simulated_time_s, d.window_start_s, d.wall_s});
+                           d.simulated_time_s, d.window_start_s, d.wall_s, d.dispersion_index, d.axial_rms_over_poisson,
+                           d.theta_global, d.theta_local});
     t.add_row(row);
   }
   t.set_meta("figure4_depth", to_string(r.depth));
@@ -479,12 +684,16 @@ Table errors_table(const Result& r) {
   for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k) + "_in_dem_ci", "-");
   for (int k = 1; k <= S; ++k) t.add_column("J_ratio_" + std::to_string(k), "-", 1e-6, 1e-9);
   t.add_column("dem_fraction_above_S", "-", 1e-6, 1e-10);
+  t.add_column("psi_a11_continuum_theta", "-", 1e-6, 1e-12);
+  t.add_column("psi_a11_dem_theta_global", "-", 1e-6, 1e-12);
+  t.add_column("psi_a11_dem_theta_local", "-", 1e-6, 1e-12);
   for (const auto& p : r.points) {
     std::vector<double> row{p.dem.eps_s, p.total_entrainment_rel_error, p.total_in_ci ? 1.0 : 0.0};
     for (const auto& x : p.phi_ratio) row.push_back(x ? *x : kNaN);
     for (bool b : p.phi_in_ci) row.push_back(b ? 1.0 : 0.0);
     for (const auto& x : p.entrainment_ratio) row.push_back(x ? *x : kNaN);
     row.push_back(p.dem.fraction_above_S.value);
+    row.insert(row.end(), {p.psi_a11_continuum, p.psi_a11_dem_global, p.psi_a11_dem_local});
     t.add_row(row);
   }
   t.set_meta("max_total_rel_error", format_number(r.max_total_rel_error));
@@ -492,6 +701,68 @@ Table errors_table(const Result& r) {
                                                         format_number(r.worst_phi_eps_s) + ", size " +
                                                         std::to_string(r.worst_phi_size) + ")"
                                                   : "none");
+  return t;
+}
+
+Table choices_table(const Result& r) {
+  Table t;
+  const int S = r.sizes;
+  t.add_column("choice", "");
+  t.add_column("assignment", "");
+  t.add_column("eps_s", "-");
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k), "-", 1e-6, 1e-10);
+  t.add_column("J_total_kg_m2_s", "kg/(m^2 s)", 1e-6, 1e-10);
+  t.add_column("J_total_rel_error", "-", 1e-6, 1e-9);
+  for (int k = 1; k <= S; ++k) t.add_column("phi_ratio_" + std::to_string(k), "-", 1e-6, 1e-9);
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k) + "_in_dem_ci", "-");
+  auto add = [&](const std::string& name, const std::string& asg, double eps, const std::vector<double>& phi, double jt,
+                 double err, const std::vector<std::optional<double>>& ratio, const std::vector<bool>& in) {
+    std::vector<std::string> row{name, asg, format_number(eps)};
+    for (double v : phi) row.push_back(format_number(v));
+    row.push_back(format_number(jt));
+    row.push_back(format_number(err));
+    for (const auto& x : ratio) row.push_back(x ? format_number(*x) : "nan");
+    for (bool b : in) row.push_back(b ? "1" : "0");
+    t.add_text_row(row);
+  };
+  for (const auto& p : r.points) add("default", "", p.dem.eps_s, p.continuum.phi, p.continuum.total_entrainment,
+                                     p.total_entrainment_rel_error, p.phi_ratio, p.phi_in_ci);
+  std::string failed;
+  for (const auto& c : r.choices)
+    for (std::size_t q = 0; q < c.eps_s.size(); ++q) {
+      if (!c.failure[q].empty())
+        failed += (failed.empty() ? "" : "; ") + c.choice.assignment + " at eps_s " + format_number(c.eps_s[q]) + ": " +
+                  c.failure[q];
+      add(c.choice.name, c.choice.assignment, c.eps_s[q], c.phi[q], c.total_entrainment[q], c.total_rel_error[q],
+          c.phi_ratio[q], c.phi_in_ci[q]);
+    }
+  if (!failed.empty()) t.set_meta("no_steady_state", failed);
+  t.set_meta("inputs", r.inputs);
+  return t;
+}
+
+Table inputs_band_table(const Result& r) {
+  Table t;
+  const int S = r.sizes;
+  t.add_column("eps_s", "-");
+  for (int k = 1; k <= S; ++k)
+    for (const char* s : {"_lo", "_hi"}) t.add_column("phi_" + std::to_string(k) + s, "-", 1e-3, 1e-10);
+  t.add_column("J_total_lo_kg_m2_s", "kg/(m^2 s)", 1e-3, 1e-10);
+  t.add_column("J_total_hi_kg_m2_s", "kg/(m^2 s)", 1e-3, 1e-10);
+  for (int k = 1; k <= S; ++k) t.add_column("phi_" + std::to_string(k) + "_overlaps_dem_ci", "-");
+  t.add_column("J_total_overlaps_dem_ci", "-");
+  for (const auto& b : r.inputs_band) {
+    std::vector<double> row{b.eps_s};
+    for (int k = 0; k < S; ++k) row.insert(row.end(), {b.phi_lo[static_cast<std::size_t>(k)], b.phi_hi[static_cast<std::size_t>(k)]});
+    row.insert(row.end(), {b.total_lo, b.total_hi});
+    for (bool o : b.overlaps_dem) row.push_back(o ? 1.0 : 0.0);
+    row.push_back(b.total_overlaps_dem ? 1.0 : 0.0);
+    t.add_row(row);
+  }
+  t.set_meta("inputs", r.inputs);
+  t.set_meta("method", "each finite 95 % interval of v_a_crit, v_b_crit, d_coll drawn as an independent split normal; " +
+                           std::to_string(r.inputs_samples) + " samples (" + std::to_string(r.inputs_failures) +
+                           " failed solves); 2.5 and 97.5 percentiles");
   return t;
 }
 
@@ -533,7 +804,12 @@ Json to_json(const Result& r) {
                {"max_flux_definition_error", d.max_flux_definition_error},
                {"max_frame_error", d.max_frame_error},
                {"momentum_balance_error", d.momentum_balance_error},
-               {"gas_mass_error", d.gas_mass_error}}}};
+               {"gas_mass_error", d.gas_mass_error}}},
+             {"structure",
+              {{"dispersion_index", num_json(d.dispersion_index)},
+               {"axial_rms_over_poisson", num_json(d.axial_rms_over_poisson)},
+               {"theta_global_m2_s2", num_json(d.theta_global)},
+               {"theta_local_m2_s2", num_json(d.theta_local)}}}};
     Json cont{{"phi", c.phi},
               {"entrainment_kg_m2_s", c.entrainment},
               {"total_entrainment_kg_m2_s", c.total_entrainment},
@@ -559,7 +835,10 @@ Json to_json(const Result& r) {
                            {"phi_ratio", ratio},
                            {"entrainment_ratio", jratio},
                            {"phi_in_dem_ci", inci},
-                           {"total_in_dem_ci", p.total_in_ci}});
+                           {"total_in_dem_ci", p.total_in_ci},
+                           {"psi_a11", {{"continuum_theta", num_json(p.psi_a11_continuum)},
+                                        {"dem_theta_global", num_json(p.psi_a11_dem_global)},
+                                        {"dem_theta_local", num_json(p.psi_a11_dem_local)}}}});
   }
   Json j{{"results", results},
          {"max_total_rel_error", r.max_total_rel_error},
@@ -571,6 +850,35 @@ Json to_json(const Result& r) {
          {"target_gas_velocity_m_s", r.target_gas_velocity_m_s},
          {"wall_s", r.wall_s},
          {"continuum_wall_s", r.continuum_wall_s}};
+  Json choices = Json::array();
+  for (const auto& c : r.choices) {
+    Json per = Json::array();
+    for (std::size_t q = 0; q < c.eps_s.size(); ++q) {
+      Json ratio = Json::array();
+      for (const auto& x : c.phi_ratio[q]) ratio.push_back(opt_json(x));
+      Json phi = Json::array();
+      for (double v : c.phi[q]) phi.push_back(num_json(v));
+      per.push_back(Json{{"eps_s", c.eps_s[q]},
+                         {"phi", phi},
+                         {"failure", c.failure[q]},
+                         {"total_entrainment_kg_m2_s", num_json(c.total_entrainment[q])},
+                         {"total_entrainment_rel_error", num_json(c.total_rel_error[q])},
+                         {"phi_ratio", ratio},
+                         {"phi_in_dem_ci", c.phi_in_ci[q]}});
+    }
+    choices.push_back(Json{{"name", c.choice.name}, {"assignment", c.choice.assignment}, {"results", per}});
+  }
+  j["choices"] = choices;
+  Json band = Json::array();
+  for (const auto& b : r.inputs_band)
+    band.push_back(Json{{"eps_s", b.eps_s},
+                        {"phi_lo", b.phi_lo},
+                        {"phi_hi", b.phi_hi},
+                        {"total_lo_kg_m2_s", b.total_lo},
+                        {"total_hi_kg_m2_s", b.total_hi},
+                        {"phi_overlaps_dem_ci", b.overlaps_dem},
+                        {"total_overlaps_dem_ci", b.total_overlaps_dem}});
+  j["inputs_band"] = Json{{"samples", r.inputs_samples}, {"failures", r.inputs_failures}, {"note", r.inputs_band_note}, {"results", band}};
   if (r.worst_phi_ratio) j["worst_phi_ratio_at"] = Json{{"eps_s", r.worst_phi_eps_s}, {"size", r.worst_phi_size}};
   return j;
 }

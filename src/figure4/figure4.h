@@ -56,7 +56,19 @@ struct Options {
   int jobs = 0;                             ///< concurrent DEM runs (0: hardware threads)
   std::uint64_t seed = kDefaultSeed;
   bool plots = true;                        ///< write figure4.gp (and PNGs when gnuplot exists)
+  bool explain = true;                      ///< the continuum's open choices and the inputs' band (below)
+  int input_samples = 200;                  ///< Monte Carlo samples of the inputs' intervals (0: none)
 };
+
+/// One open choice of the continuum (docs/theory-riser.md, "Choices the printed model leaves
+/// open"): the scene assignment that switches it away from the default.
+struct Choice {
+  std::string name;        ///< short label
+  std::string assignment;  ///< KEY=VALUE applied to the riser scene
+};
+/// The choices figure4 runs (generation split, gas damping, birth/death energy, Eq. 22 limit,
+/// drag branch at phi = 0.01, like-pair counting, gas gravity, r-series).
+std::vector<Choice> open_choices();
 
 /// A DEM estimate: value and the two ends of its 95 % interval.
 struct Estimate {
@@ -82,6 +94,10 @@ struct DemPoint {
   double max_flux_definition_error = 0;     ///< |J_i - rho_s eps_s phi_i u_i| / (rho_s eps_s u_target)
   double max_frame_error = 0;               ///< |(u_target - u_i) - slip_i| / u_target (the shift is the gas's)
   double momentum_balance_error = 0, gas_mass_error = 0;
+  // Structure (window means, averaged over replicates; NaN for runs made before they existed):
+  double dispersion_index = 0;              ///< var/mean of counts on bins of 4^3 gas cells (1: random)
+  double axial_rms_over_poisson = 0;        ///< rms of phi(y)/phi - 1 over y-slabs / Poisson (1: flat)
+  double theta_global = 0, theta_local = 0; ///< about the box mean / about each bin's mean [m^2/s^2]
 };
 
 struct ContinuumPoint {
@@ -101,6 +117,33 @@ struct Point {
   std::vector<std::optional<double>> phi_ratio, entrainment_ratio;  ///< continuum / DEM per size
   std::vector<bool> phi_in_ci;              ///< continuum phi_i inside the DEM interval
   bool total_in_ci = false;
+  /// psi_a,11 (Eq. 18, sigma^2 = 2 theta) at the continuum's theta_1, the DEM's box theta and the
+  /// DEM's bin-local theta: how much the impact-speed scale alone moves the singlet aggregation.
+  double psi_a11_continuum = 0, psi_a11_dem_global = 0, psi_a11_dem_local = 0;
+};
+
+/// The continuum under one open choice at every eps_s, against the DEM.
+struct ChoiceResult {
+  Choice choice;
+  std::vector<double> eps_s, total_entrainment, total_rel_error;
+  std::vector<std::vector<double>> phi;                         ///< [eps][size]
+  std::vector<std::vector<std::optional<double>>> phi_ratio;     ///< continuum / DEM
+  std::vector<std::vector<bool>> phi_in_ci;                      ///< inside the DEM's 95 % interval
+  std::vector<std::string> failure;                             ///< per eps_s: "" or why no steady state was found
+                                                                ///< (values NaN there)
+};
+
+/// The continuum with the inputs drawn from their 95 % intervals (independent split normals per
+/// quantity and pair; the table keeps no bootstrap replicates): percentile band per eps_s.
+/// Choices and samples are solved by the direct steady solve from the default root, then from the
+/// paper's initial state, then by the auto path with continuum.max_time capped at 20 s: a variant
+/// without a steady state costs seconds, not the 200 s integration of the default path.
+struct InputsBand {
+  double eps_s = 0;
+  std::vector<double> phi_lo, phi_hi;                           ///< 2.5 and 97.5 percentiles per size
+  double total_lo = 0, total_hi = 0;
+  std::vector<bool> overlaps_dem;                               ///< band and DEM interval overlap, per size
+  bool total_overlaps_dem = false;
 };
 
 struct Result {
@@ -115,6 +158,10 @@ struct Result {
   double worst_phi_eps_s = 0;
   int worst_phi_size = 0;
   double wall_s = 0, continuum_wall_s = 0;
+  std::vector<ChoiceResult> choices;        ///< empty unless Options::explain
+  std::vector<InputsBand> inputs_band;      ///< empty unless explain and the table has intervals
+  int inputs_samples = 0, inputs_failures = 0;
+  std::string inputs_band_note;             ///< why there is no band (e.g. a table without intervals)
 };
 
 /// Runs (reuses, resumes) the DEM runs and the continuum, and compares them. riser_scene: the
@@ -125,12 +172,19 @@ struct Result {
 Result run(const scene::Scene& riser_scene, const Options& opt, const std::vector<std::string>& user_keys = {},
            ProgressSink* progress = nullptr);
 
+/// The continuum side alone (the points' dem parts empty): solve_sweep of riser_scene at eps
+/// (empty: the sweep) with the inputs table (empty: default_inputs()). Seconds.
+Result continuum_side(const scene::Scene& riser_scene, const std::filesystem::path& inputs = {},
+                      const std::vector<double>& eps = {});
+
 /// The --json document of issue 14 (plus extra keys).
 Json to_json(const Result& r);
 /// The tables behind the figure (each with provenance stamped by the caller or by run()).
 Table dem_table(const Result& r);
 Table continuum_table(const Result& r);
 Table errors_table(const Result& r);
+Table choices_table(const Result& r);
+Table inputs_band_table(const Result& r);
 /// gnuplot script drawing figure4a.png (phi_i vs eps_s) and figure4b.png (J_i, J_total vs eps_s)
 /// from figure4_dem.csv and figure4_continuum.csv.
 std::string gnuplot_script(int sizes);

@@ -60,6 +60,14 @@ void declare_riser_keys(Schema& s) {
            "gas weight: in both dP/H and Eq. 28 (consistent with Eq. 20) or in neither", riser);
   s.real("continuum.empty_size_weight", 1e-12, "-", Range::open_closed(0.0, 1e-3),
          "w: u_i, theta_i of a (nearly) empty size are regularised towards the mixture values with this weight", riser);
+  s.choice("continuum.like_pair_counting", "distinct", {"distinct", "printed"},
+           "like pairs i-i in Eqs. 9-12: omega_ii counts distinct events (1/(1 + delta_ii) inside, the convention the "
+           "inputs were inverted with) or as printed without it (i-i rates doubled; docs/theory-figure4.md)", riser);
+  s.choice("continuum.birth_death_energy", "carried", {"carried", "none"},
+           "granular energy moved by births and deaths (docs/theory-riser.md item 3) or none (Eq. 21 as printed)", riser);
+  s.choice("continuum.drag_branch_at_switch", "dilute", {"dilute", "dense"},
+           "App. A at eps_s = 0.01 exactly: the dilute branch (phi <= 0.01, as printed) or the dense one (phi -> 0.01+)",
+           riser);
   s.boolean("continuum.aggregation", true, "aggregation births and deaths (Eqs. 9-10, 15)", riser);
   s.boolean("continuum.breakage", true, "breakage births and deaths (Eqs. 11-12, 14, 16)", riser);
 }
