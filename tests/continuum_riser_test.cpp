@@ -19,6 +19,17 @@ using namespace cohbench::continuum;
 
 namespace {
 const std::string kSample = std::string(COHBENCH_SOURCE_DIR) + "/reference-data/sample-continuum-inputs.csv";
+
+/// A five-size state away from equilibrium (n [1/m^3] summing to N0 in mass, u [m/s], theta [m^2/s^2]).
+struct MixedState {
+  Eigen::VectorXd n = Eigen::VectorXd(5), u = Eigen::VectorXd(5), th = Eigen::VectorXd(5);
+  explicit MixedState(double N0) {
+    n << 0.4, 0.1, 0.05, 0.03, 0.02;
+    n *= N0 / (0.4 + 0.2 + 0.15 + 0.12 + 0.1);
+    u << 0.2, 0.1, 0.0, -0.1, -0.3;
+    th << 2e-3, 1e-3, 8e-4, 5e-4, 4e-4;
+  }
+};
 }
 
 TEST(ContinuumPbe, LiteralEqualsEventFormAndConservesMass) {
@@ -88,12 +99,9 @@ TEST(ContinuumRiser, ForcesBalanceAndBirthsConserveMomentumAndMass) {
   p.eps_s = 0.012;
   const RiserRhs rhs(p, read_continuum_inputs(kSample, 5));
   const double N0 = rhs.primaries_per_volume();
-  Eigen::VectorXd n(5), u(5), th(5);
-  n << 0.4, 0.1, 0.05, 0.03, 0.02;
-  n *= N0 / (0.4 + 0.2 + 0.15 + 0.12 + 0.1);
-  u << 0.2, 0.1, 0.0, -0.1, -0.3;
-  th << 2e-3, 1e-3, 8e-4, 5e-4, 4e-4;
-  const std::vector<double> z = rhs.state_from_primitives(n, u, th, 0.6);
+  const MixedState m(N0);
+  const Eigen::VectorXd& u = m.u;
+  const std::vector<double> z = rhs.state_from_primitives(m.n, m.u, m.th, 0.6);
   std::vector<double> dz(z.size());
   RiserTerms terms;
   rhs(z.data(), dz.data(), 0.0, &terms);
@@ -353,13 +361,9 @@ TEST(ContinuumRiser, OpenChoicesDoWhatTheirKeysSay) {
   p.eps_s = 0.01;  // on App. A's branch switch
   const auto in = read_continuum_inputs(kSample, 5);
   const RiserRhs base(p, in);
-  const double N0 = base.primaries_per_volume();
-  Eigen::VectorXd n(5), u(5), th(5);
-  n << 0.4, 0.1, 0.05, 0.03, 0.02;
-  n *= N0 / (0.4 + 0.2 + 0.15 + 0.12 + 0.1);
-  u << 0.2, 0.1, 0.0, -0.1, -0.3;
-  th << 2e-3, 1e-3, 8e-4, 5e-4, 4e-4;
-  const std::vector<double> z = base.state_from_primitives(n, u, th, 0.6);
+  const MixedState m(base.primaries_per_volume());
+  const Eigen::VectorXd& u = m.u;
+  const std::vector<double> z = base.state_from_primitives(m.n, m.u, m.th, 0.6);
   auto terms_of = [&](const RiserParams& q) {
     const RiserRhs rhs(q, in);
     std::vector<double> dz(z.size());

@@ -540,8 +540,9 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   res.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
   // Outputs (atomic writes).
-  const std::string gen = std::string("cohbench figure4 --") + to_string(opt.depth) + " --out " + opt.out_dir.string() +
-                          " --inputs " + inputs.string();
+  const std::string gen = std::string("cohbench figure4") +
+                          (opt.depth == Depth::Default ? std::string() : std::string(" --") + to_string(opt.depth)) +
+                          " --out " + opt.out_dir.string() + " --inputs " + inputs.string();
   for (auto [name, t] : {std::pair<const char*, Table>{"figure4_dem.csv", dem_table(res)},
                          std::pair<const char*, Table>{"figure4_continuum.csv", continuum_table(res)},
                          std::pair<const char*, Table>{"figure4_errors.csv", errors_table(res)}}) {

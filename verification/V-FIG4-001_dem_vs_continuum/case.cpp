@@ -1,8 +1,8 @@
 // V-FIG4-001 — Figure 4's pipeline (issue 14): the DEM riser and the continuum riser at the same
 // eps_s through `figure4::run`, the code path of `cohbench figure4`.
 //
-// Quick (CTest): the figure4 --quick depth (12 x 56 x 12 cells, 0.05 s) at eps_s = 0.0075 and 0.02.
-// Default: the same depth over the whole sweep (0.0075 ... 0.02). Full: `figure4 --full` (the Table 3
+// Quick (CTest): the figure4 --quick box (12 x 56 x 12 cells) for 0.02 s at eps_s = 0.0075 and 0.02.
+// Default: the figure4 --quick depth (0.05 s) over the whole sweep (0.0075 ... 0.02). Full: `figure4 --full` (the Table 3
 // box, 1 s per eps_s: hours), its runs kept in runs/figure4-full under the source tree and reused.
 // Checks (every depth), the pipeline's bookkeeping:
 //   - the same particles counted in the DEM's phi and J: sum_i phi_i + phi_above = 1 and
@@ -19,6 +19,7 @@
 // Run: cohbench verify --filter V-FIG4-001   (--quick: two eps_s)
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/table.h"
 #include "figure4/figure4.h"
@@ -35,12 +36,18 @@ COHBENCH_VERIFICATION_CASE(V_FIG4_001, "V-FIG4-001", "Figure 4 pipeline: DEM ris
   o.depth = ctx.depth == Depth::Full ? figure4::Depth::Full : figure4::Depth::Quick;
   o.out_dir = ctx.depth == Depth::Full ? std::filesystem::path(COHBENCH_SOURCE_DIR) / "runs" / "figure4-full"
                                        : ctx.out_dir / "figure4";
-  if (ctx.depth == Depth::Quick) o.eps_values = {0.0075, 0.02};
+  std::vector<std::string> user;
+  if (ctx.depth == Depth::Quick) {  // two eps_s for 20 ms (the bookkeeping needs samples, not a steady state)
+    o.eps_values = {0.0075, 0.02};
+    sc.set("riser.duration", 0.02);
+    sc.set("riser.averaging_start", 0.01);
+    user = {"riser.duration", "riser.averaging_start"};
+  }
   o.jobs = std::max(1, ctx.threads);
   o.seed = kDefaultSeed;
   o.input_samples = ctx.depth == Depth::Quick ? 20 : 200;
   o.plots = false;
-  const figure4::Result res = figure4::run(sc, o, {}, ctx.progress);
+  const figure4::Result res = figure4::run(sc, o, user, ctx.progress);
   double count = 0, flux = 0, defn_dem = 0, frame = 0, mom = 0, gas = 0, phi_sum = 0, mass = 0, defn_c = 0, ug = 0;
   for (const auto& p : res.points) {
     count = std::max(count, p.dem.max_particle_count_error);
