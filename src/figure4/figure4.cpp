@@ -904,7 +904,7 @@ std::string gnuplot_script(int S) {
        "with yerrorbars lc k pt 7 title sprintf('DEM i = %d', k), \\\n"
        "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(1+k)) with lines lc k lw 2 "
        "title sprintf('continuum i = %d', k)\n"
-       "unset logscale y\n"
+       "unset logscale y\nset format y '%g'\n"
        "set output 'figure4b.png'\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n"
        "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*S+3*k-1)):(column(3*S+3*k)):(column(3*S+3*k+1)) "
        "with yerrorbars lc k pt 7 title sprintf('DEM J_%d', k), \\\n"
