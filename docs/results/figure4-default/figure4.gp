@@ -16,6 +16,7 @@ set format y '10^{%L}'
 plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*k-1)):(lo(column(3*k))):(column(3*k+1)) with yerrorbars lc k pt 7 title sprintf('DEM i = %d', k), \
      for [k=1:S] 'figure4_continuum.csv' using 1:(column(1+k)) with lines lc k lw 2 title sprintf('continuum i = %d', k)
 unset logscale y
+set format y '%g'
 set output 'figure4b.png'
 set title '(b) entrainment flux'
 set ylabel 'J [kg m^{-2} s^{-1}]'
