@@ -396,7 +396,7 @@ TEST(ContinuumRiser, OpenChoicesDoWhatTheirKeysSay) {
   q = p;
   q.drag_dense_at_switch = true;
   const RiserTerms t3 = terms_of(q);
-  const double up = std::nextafter(0.01, 1.0);
+  const double up = std::nextafter(kinetic::kBsoDiluteLimit, 1.0);
   // F jumps at the switch on the low-Re branches; both branches share F2 + F3 Re above their
   // transition, so the larger bodies (higher Re here) may see no jump
   EXPECT_GT(t3.k_gas(0), 1.05 * t0.k_gas(0));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <random>
 
@@ -248,4 +249,48 @@ TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {
   q.advance();
   EXPECT_EQ(r.system().vy(), q.system().vy());
   EXPECT_EQ(r.gas().velocity(1), q.gas().velocity(1));
+}
+
+// The structure observers and the entrainment bookkeeping of RiserDem::sample() (the path every
+// riser run and figure4 use) on a configuration with known answers: two particles per bin of
+// 4 x 4 x 4 cells, moving with their bin's velocity plus or minus w in x.
+TEST(RiserDem, SampleStructureAndFluxesHaveTheirKnownValues) {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  const double h = 128e-6, w = 0.002;
+  sc.set("riser.width", 8 * h);
+  sc.set("riser.height", 16 * h);
+  sc.set("cohesion.enabled", false);
+  const auto spec = riser_dem_spec(sc, 32);  // bins: 2 x 4 x 2
+  std::vector<dem::Particle> ps;
+  const double bin = 4 * h;
+  for (int bz = 0; bz < 2; ++bz)
+    for (int by = 0; by < 4; ++by)
+      for (int bx = 0; bx < 2; ++bx)
+        for (int side : {-1, 1}) {
+          dem::Particle p;
+          p.radius_m = 0.5 * spec.diameter_m;
+          p.mass_kg = spec.density_kg_m3 * std::numbers::pi / 6 * std::pow(spec.diameter_m, 3);
+          p.position_m = {(bx + 0.5) * bin + side * 120e-6, (by + 0.5) * bin, (bz + 0.5) * bin};
+          p.velocity_m_s = {side * w, 0.01 * by, 0.0};
+          ps.push_back(p);
+        }
+  RiserDem r(spec, ps);
+  const auto s = r.sample();
+  EXPECT_NEAR(s.dispersion_index, 0.0, 1e-15);        // every bin holds two
+  EXPECT_NEAR(s.axial_rms_over_poisson, 0.0, 1e-15);  // every slab holds eight
+  EXPECT_NEAR(s.theta_local, 2.0 * w * w / 3.0, 1e-15);  // 16 bins x 2 w^2 over 3 x 16 dof
+  double vm[3] = {0, 0, 0}, ss = 0;
+  for (const auto& p : ps)
+    for (int a = 0; a < 3; ++a) vm[a] += p.velocity_m_s[static_cast<std::size_t>(a)] / 32.0;
+  for (const auto& p : ps)
+    for (int a = 0; a < 3; ++a) ss += std::pow(p.velocity_m_s[static_cast<std::size_t>(a)] - vm[a], 2);
+  EXPECT_NEAR(s.theta_global, ss / (3.0 * 31.0), 1e-15);
+  // all singlets: phi_1 = 1, J_1 = J_all = rho_s eps_s (<v_y> + shift), nothing above S
+  const double shift = spec.target_gas_velocity_m_s - r.mean_gas_velocity()[1];
+  const double j_all = spec.density_kg_m3 * spec.solids_fraction * (vm[1] + shift);
+  EXPECT_DOUBLE_EQ(s.phi[0], 1.0);
+  EXPECT_EQ(s.phi_above, 0.0);
+  EXPECT_EQ(s.flux_above, 0.0);
+  EXPECT_NEAR(s.flux_all, j_all, 1e-14 * std::abs(j_all));
+  EXPECT_NEAR(s.flux[0], j_all, 1e-14 * std::abs(j_all));
 }

@@ -2,6 +2,7 @@
 // the DEM riser against the continuum riser fed with the DEM-extracted inputs, with the error
 // table (issue 14; src/figure4/figure4.h, docs/theory-figure4.md).
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 
@@ -80,6 +81,11 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   TtyProgress progress(progress_wanted(f));
   const figure4::Result r = figure4::run(sc, o, user, progress.enabled() ? &progress : nullptr);
   progress.finish();
+  // the library writes figure4.gp; the CLI runs gnuplot (as riser-continuum does)
+  if (o.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    const std::string cmd = "cd '" + f.out + "' && gnuplot figure4.gp >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) throw NumericalFailure("figure4: gnuplot failed on " + f.out + "/figure4.gp");
+  }
   if (f.json) {
     print_json(figure4::to_json(r));
     return kExitOk;

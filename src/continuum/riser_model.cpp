@@ -234,7 +234,9 @@ void RiserRhs::operator()(const double* z, double* dzdt, double t, RiserTerms* t
   if (!p_.birth_death_energy) bene.setZero();  // Eq. (21) as printed: births and deaths carry no T
   // Gas–solid drag (App. A) with the total solids fraction (at the branch switch 0.01 exactly, the
   // dense branch's limit phi -> 0.01+ when asked; docs/theory-riser.md item 7).
-  const double phi_drag = p_.drag_dense_at_switch && p_.eps_s == 0.01 ? std::nextafter(0.01, 1.0) : p_.eps_s;
+  const double phi_drag = p_.drag_dense_at_switch && p_.eps_s == kinetic::kBsoDiluteLimit
+                              ? std::nextafter(kinetic::kBsoDiluteLimit, 1.0)
+                              : p_.eps_s;
   Eigen::VectorXd kg = Eigen::VectorXd::Zero(S), fgas = Eigen::VectorXd::Zero(S);
   if (p_.gas_drag)
     for (int i = 0; i < S; ++i) {

@@ -413,14 +413,6 @@ RiserSample RiserDem::sample() const {
     s.flux_total += s.flux[k];
   }
   s.phi_above = static_cast<double>(above) / static_cast<double>(n);
-  // The same particles counted once more: those above S, and all of them straight from the
-  // particle velocities (sum_i J_i + J_above = J_all is a bookkeeping check of figure4).
-  s.flux_above = spec_.density_kg_m3 * spec_.solids_fraction * (v_above / static_cast<double>(n) + s.phi_above * shift);
-  {
-    double vy = 0.0;
-    for (std::size_t i = 0; i < n; ++i) vy += sys_->vy()[i];
-    s.flux_all = spec_.density_kg_m3 * spec_.solids_fraction * (vy / static_cast<double>(n) + shift);
-  }
   // particle temperatures by axis about the particles' mean velocity
   std::array<double, 3> mean{0.0, 0.0, 0.0}, sq{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {
@@ -431,6 +423,13 @@ RiserSample RiserDem::sample() const {
     const double mu = mean[static_cast<std::size_t>(a)] / n;
     s.theta_axes[static_cast<std::size_t>(a)] = std::max(0.0, sq[static_cast<std::size_t>(a)] / n - mu * mu);
   }
+  // The same particles counted once more: those above S, and all of them straight from the
+  // particle velocities (sum_i J_i + J_above = J_all is a bookkeeping check of figure4).
+  const double nn = static_cast<double>(n);
+  s.flux_above = spec_.density_kg_m3 * spec_.solids_fraction * (v_above / nn + s.phi_above * shift);
+  s.flux_all = spec_.density_kg_m3 * spec_.solids_fraction * (mean[1] / nn + shift);
+  // box temperature with N - 1 degrees of freedom per axis (the bin-local one below uses n_b - 1)
+  s.theta_global = n > 1 ? (s.theta_axes[0] + s.theta_axes[1] + s.theta_axes[2]) / 3.0 * nn / (nn - 1.0) : 0.0;
   // structure: counts and velocities on bins of 4 x 4 x 4 gas cells (at least one per axis)
   {
     std::array<int, 3> nb{};
@@ -445,21 +444,19 @@ RiserSample RiserDem::sample() const {
       int b = static_cast<int>(std::floor(x / L * nb[static_cast<std::size_t>(a)]));
       return std::clamp(b, 0, nb[static_cast<std::size_t>(a)] - 1);
     };
-    double vbar[3] = {0.0, 0.0, 0.0}, vv = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       const int bx = bin_of(sys_->x()[i], 0), by = bin_of(sys_->y()[i], 1), bz = bin_of(sys_->z()[i], 2);
       const std::size_t b = static_cast<std::size_t>(bx + nb[0] * (by + nb[1] * bz));
       const double v[3] = {sys_->vx()[i], sys_->vy()[i], sys_->vz()[i]};
       cnt[b] += 1.0;
       slab[static_cast<std::size_t>(by)] += 1.0;
-      for (int a = 0; a < 3; ++a) vs[b][static_cast<std::size_t>(a)] += v[a], vbar[a] += v[a];
+      for (int a = 0; a < 3; ++a) vs[b][static_cast<std::size_t>(a)] += v[a];
       v2[b] += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      vv += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     }
-    const double nn = static_cast<double>(n), mean = nn / static_cast<double>(B);
+    const double per_bin = nn / static_cast<double>(B);
     double var = 0.0, within = 0.0, dof = 0.0;
     for (std::size_t b = 0; b < B; ++b) {
-      var += (cnt[b] - mean) * (cnt[b] - mean);
+      var += (cnt[b] - per_bin) * (cnt[b] - per_bin);
       if (cnt[b] >= 2.0) {
         double m2 = 0.0;
         for (int a = 0; a < 3; ++a) m2 += vs[b][static_cast<std::size_t>(a)] * vs[b][static_cast<std::size_t>(a)];
@@ -467,10 +464,8 @@ RiserSample RiserDem::sample() const {
         dof += cnt[b] - 1.0;
       }
     }
-    s.dispersion_index = mean > 0.0 ? var / static_cast<double>(B) / mean : 0.0;
+    s.dispersion_index = per_bin > 0.0 ? var / static_cast<double>(B) / per_bin : 0.0;
     s.theta_local = dof > 0.0 ? within / (3.0 * dof) : 0.0;
-    const double m2 = vbar[0] * vbar[0] + vbar[1] * vbar[1] + vbar[2] * vbar[2];
-    s.theta_global = n > 1 ? (vv - m2 / nn) / (3.0 * (nn - 1.0)) : 0.0;
     const double ms = nn / nb[1];
     double dev = 0.0;
     for (double c : slab) dev += (c / ms - 1.0) * (c / ms - 1.0);

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -91,7 +92,9 @@ Estimate point_estimate(const std::vector<double>& means, const std::vector<doub
 double num_or_nan(const Json& j) { return j.is_number() ? j.get<double>() : kNaN; }
 
 /// The DEM point of one eps_s from its finished runs.
-DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, int sizes, int blocks, double target) {
+/// rho_eps: rho_s eps_s of the runs (the spec's eps_s after rounding N, as their J uses) [kg/m^3].
+DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, int sizes, int blocks, double target,
+                   double rho_eps) {
   DemPoint d;
   d.eps_s = eps;
   d.replicates = static_cast<int>(dirs.size());
@@ -102,6 +105,8 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   for (const auto& dir : dirs) {
     const Json s = Json::parse(read_file(dir / "summary.json"));
     d.particles = s.at("particles").get<int>();
+    // the summary's block means: min(blocks, samples) of them (coupling/riser_run.cpp block_mean)
+    blocks = std::min(blocks, s.at("averaging_samples").get<int>());
     d.simulated_time_s = s.at("simulated_time_s").get<double>();
     d.window_start_s = s.at("averaging_window_s").at(0).get<double>();
     d.wall_s += s.at("wall_s").get<double>();
@@ -143,6 +148,7 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
         const double u = row.at("u").at(i).get<double>(), sl = row.at("slip").at(i).get<double>();
         sum_phi += p;
         sum_j += f;
+        d.max_flux_definition_error = std::max(d.max_flux_definition_error, std::abs(f - rho_eps * p * u) / (rho_eps * target));
         if (p > 0) d.max_frame_error = std::max(d.max_frame_error, std::abs((target - u) - sl) / target);
       }
       d.max_particle_count_error = std::max(d.max_particle_count_error, std::abs(sum_phi - 1.0));
@@ -168,21 +174,6 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   const double R = static_cast<double>(dirs.size());
   d.dispersion_index = disp / R, d.axial_rms_over_poisson = axial / R, d.theta_global = thg / R, d.theta_local = thl / R;
   return d;
-}
-
-/// J_i = rho_s eps_s phi_i u_i on the DEM side, from the rows (needs rho_s eps_s).
-void dem_flux_definition(DemPoint& d, const std::vector<std::filesystem::path>& dirs, double rho_eps, double target) {
-  for (const auto& dir : dirs) {
-    const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
-    for (const auto& row : cp.at("rows")) {
-      if (row.at("t").get<double>() < d.window_start_s) continue;
-      for (std::size_t i = 0; i < row.at("phi").size(); ++i) {
-        const double p = row.at("phi").at(i).get<double>(), f = row.at("flux").at(i).get<double>();
-        const double u = row.at("u").at(i).get<double>();
-        d.max_flux_definition_error = std::max(d.max_flux_definition_error, std::abs(f - rho_eps * p * u) / (rho_eps * target));
-      }
-    }
-  }
 }
 
 ContinuumPoint continuum_point(const continuum::RiserResult& r, double rho_s, double target) {
@@ -258,6 +249,29 @@ double percentile(std::vector<double> v, double q) {
   const std::size_t k = static_cast<std::size_t>(std::floor(pos));
   const double f = pos - static_cast<double>(k);
   return k + 1 < v.size() ? v[k] * (1 - f) + v[k + 1] * f : v[k];
+}
+
+/// The continuum side at eps: the Result's header and one point per eps (DEM parts empty), with
+/// the solver's results (their states start the explanation study's solves).
+std::pair<Result, std::vector<continuum::RiserResult>> continuum_run(const continuum::RiserParams& params,
+                                                                     const continuum::ContinuumInputs& in,
+                                                                     const std::filesystem::path& inputs,
+                                                                     const std::vector<double>& eps) {
+  const auto tc = Clock::now();
+  auto cont = continuum::solve_sweep(params, in, eps, continuum::SteadyOptions{}, nullptr);
+  Result res;
+  res.continuum_wall_s = std::chrono::duration<double>(Clock::now() - tc).count();
+  res.inputs = inputs.string();
+  for (const auto& [a, b] : in.filled) res.filled_pairs.push_back(std::to_string(a) + "," + std::to_string(b));
+  res.sizes = params.sizes;
+  res.target_gas_velocity_m_s = params.target_gas_velocity;
+  for (const auto& c : cont) {
+    Point p;
+    p.dem.eps_s = c.eps_s;
+    p.continuum = continuum_point(c, params.rho_s, params.target_gas_velocity);
+    res.points.push_back(std::move(p));
+  }
+  return {std::move(res), std::move(cont)};
 }
 
 Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
@@ -495,31 +509,23 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
 
-  // The continuum at the same eps_s.
-  const auto tc = Clock::now();
-  const auto cont = continuum::solve_sweep(params, in, eps, continuum::SteadyOptions{}, nullptr);
-  Result res;
-  res.continuum_wall_s = std::chrono::duration<double>(Clock::now() - tc).count();
+  // The continuum at the same eps_s, then the DEM points beside it.
+  auto [res, cont] = continuum_run(params, in, inputs, eps);
   res.depth = opt.depth;
-  res.inputs = inputs.string();
-  for (const auto& [a, b] : in.filled) res.filled_pairs.push_back(std::to_string(a) + "," + std::to_string(b));
-  res.sizes = params.sizes;
-  res.target_gas_velocity_m_s = params.target_gas_velocity;
   const int blocks = static_cast<int>(depth.integer("riser.summary_blocks"));
   for (std::size_t q = 0; q < eps.size(); ++q) {
     std::vector<std::filesystem::path> dirs;
     for (int k = 0; k < opt.replicates; ++k) dirs.push_back(run_dir(opt, eps[q], k));
-    DemPoint d = dem_point(eps[q], dirs, params.sizes, blocks, params.target_gas_velocity);
-    // rho_s eps_s of the run (N rounded: the spec's eps_s, as the run's J uses)
     const auto spec = coupling::riser_dem_spec(run_scene(depth, eps[q]));
-    dem_flux_definition(d, dirs, spec.density_kg_m3 * spec.solids_fraction, params.target_gas_velocity);
-    Point pt = compare(std::move(d), continuum_point(cont[q], params.rho_s, params.target_gas_velocity));
+    DemPoint d = dem_point(eps[q], dirs, params.sizes, blocks, params.target_gas_velocity,
+                           spec.density_kg_m3 * spec.solids_fraction);
+    Point pt = compare(std::move(d), std::move(res.points[q].continuum));
     const double va = in.v_a_crit(0, 0);  // Eq. (18) with sigma^2 = 2 theta (like singlets, 3 dof)
     auto psi = [va](double th) { return th > 0 && std::isfinite(th) ? kinetic::psi_agglomeration(va, 2.0 * th) : kNaN; };
     pt.psi_a11_continuum = psi(pt.continuum.theta[0]);
     pt.psi_a11_dem_global = psi(pt.dem.theta_global);
     pt.psi_a11_dem_local = psi(pt.dem.theta_local);
-    res.points.push_back(std::move(pt));
+    res.points[q] = std::move(pt);
   }
   if (opt.explain) explain(res, riser_scene, in, inputs, eps, opt, params.sizes, cont);
   double worst = 0;
@@ -560,14 +566,7 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     }
   }
   write_file_atomic(opt.out_dir / "figure4.json", to_json(res).dump(2) + "\n");
-  if (opt.plots) {
-    write_file_atomic(opt.out_dir / "figure4.gp", gnuplot_script(res.sizes));
-    if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-      const std::string cmd = "cd '" + opt.out_dir.string() + "' && gnuplot figure4.gp >/dev/null 2>&1";
-      if (std::system(cmd.c_str()) != 0)
-        throw NumericalFailure("figure4: gnuplot failed on " + (opt.out_dir / "figure4.gp").string());
-    }
-  }
+  if (opt.plots) write_file_atomic(opt.out_dir / "figure4.gp", gnuplot_script(res.sizes));  // the CLI draws it
   report_progress(progress, 1.0, "figure4");
   return res;
 }
@@ -577,21 +576,7 @@ Result continuum_side(const scene::Scene& riser_scene, const std::filesystem::pa
   const std::filesystem::path inputs = inputs_in.empty() ? default_inputs() : inputs_in;
   const continuum::ContinuumInputs in = continuum::read_continuum_inputs(inputs, params.sizes);
   const std::vector<double> eps = eps_in.empty() ? riser_scene.reals("riser.solids_fraction_sweep") : eps_in;
-  const auto tc = Clock::now();
-  const auto cont = continuum::solve_sweep(params, in, eps, continuum::SteadyOptions{}, nullptr);
-  Result res;
-  res.continuum_wall_s = std::chrono::duration<double>(Clock::now() - tc).count();
-  res.inputs = inputs.string();
-  for (const auto& [a, b] : in.filled) res.filled_pairs.push_back(std::to_string(a) + "," + std::to_string(b));
-  res.sizes = params.sizes;
-  res.target_gas_velocity_m_s = params.target_gas_velocity;
-  for (const auto& c : cont) {
-    Point p;
-    p.dem.eps_s = c.eps_s;
-    p.continuum = continuum_point(c, params.rho_s, params.target_gas_velocity);
-    res.points.push_back(std::move(p));
-  }
-  return res;
+  return continuum_run(params, in, inputs, eps).first;
 }
 
 Table dem_table(const Result& r) {

@@ -55,7 +55,7 @@ struct Options {
   int replicates = 1;                       ///< DEM replicates per eps_s, >= 1
   int jobs = 0;                             ///< concurrent DEM runs (0: hardware threads)
   std::uint64_t seed = kDefaultSeed;
-  bool plots = true;                        ///< write figure4.gp (and PNGs when gnuplot exists)
+  bool plots = true;                        ///< write figure4.gp (`cohbench figure4` draws it with gnuplot)
   bool explain = true;                      ///< the continuum's open choices and the inputs' band (below)
   int input_samples = 200;                  ///< Monte Carlo samples of the inputs' intervals (0: none)
 };
@@ -166,9 +166,10 @@ struct Result {
 
 /// Runs (reuses, resumes) the DEM runs and the continuum, and compares them. riser_scene: the
 /// riser scene as the user gave it (depth_scene is applied here; user_keys as there). Writes, in
-/// opt.out_dir: figure4_dem.csv, figure4_continuum.csv, figure4_errors.csv, figure4.json,
-/// figure4.gp and (with gnuplot) figure4a.png and figure4b.png. Throws InvalidParameter before any
-/// work for bad options or a run folder of another scene; NumericalFailure from either side.
+/// opt.out_dir: figure4_dem.csv, figure4_continuum.csv, figure4_errors.csv, figure4_choices.csv,
+/// figure4_inputs_band.csv, figure4.json and figure4.gp (which draws figure4a.png and
+/// figure4b.png). Throws InvalidParameter before any work for bad options or a run folder of
+/// another scene; NumericalFailure from either side.
 Result run(const scene::Scene& riser_scene, const Options& opt, const std::vector<std::string>& user_keys = {},
            ProgressSink* progress = nullptr);
 

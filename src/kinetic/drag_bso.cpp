@@ -11,7 +11,7 @@ namespace cohbench::kinetic {
 
 namespace {
 // [Benyahia2006] / [Kellogg2023, App. A] coefficients (ERRATA: F1 = sqrt(2/phi)/40, F2 17.89).
-constexpr double kDiluteLimit = 0.01;        // phi threshold between dilute and dense branches
+constexpr double kDiluteLimit = kBsoDiluteLimit;  // phi threshold between dilute and dense branches (drag_bso.h)
 constexpr double kDenseLimit = 0.4;          // phi above which F0 = F2 = 10 phi/(1-phi)^3
 constexpr double kF1Switch = 0.1;            // F1 branch switch
 constexpr double kF3Switch = 0.0953;         // F3 branch switch

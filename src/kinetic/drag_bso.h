@@ -20,6 +20,9 @@
 
 namespace cohbench::kinetic {
 
+/// App. A's branch switch: phi <= this is the dilute branch, phi > this the dense one [-].
+inline constexpr double kBsoDiluteLimit = 0.01;
+
 /// Which formula produced F.
 enum class BsoBranch { DiluteLow, DiluteHigh, DenseLow, DenseHigh };
 const char* to_string(BsoBranch b);
