@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli/command.h"
 #include "core/error.h"

@@ -72,7 +72,6 @@ void check_existing(const scene::Scene& sc, const Options& opt, int k, const std
 }
 
 Estimate point_estimate(const std::vector<double>& means, const std::vector<double>& stderrs, int blocks) {
-  Estimate e;
   const std::size_t r = means.size();
   if (r == 0) return {kNaN, kNaN, kNaN};
   if (r == 1) {
@@ -449,7 +448,12 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   require_in_range("--jobs", opt.jobs, Range::closed(0, 4096));
   const scene::Scene depth = depth_scene(riser_scene, opt.depth, user_keys);
   const std::vector<double> eps = opt.eps_values.empty() ? depth.reals("riser.solids_fraction_sweep") : opt.eps_values;
-  for (double e : eps) require_in_range("eps_s", e, Range::open(0.0, 0.64));
+  for (std::size_t q = 0; q < eps.size(); ++q) {
+    require_in_range("--eps-s", eps[q], Range::open(0.0, 0.64));
+    // one run folder per eps_s: a repeated value would have two workers write the same run
+    if (std::find(eps.begin(), eps.begin() + static_cast<std::ptrdiff_t>(q), eps[q]) != eps.begin() + static_cast<std::ptrdiff_t>(q))
+      throw InvalidParameter("--eps-s = " + format_number(eps[q]) + ": given twice; each eps_s must appear once");
+  }
   // Everything that can be refused is checked before the first run: the inputs table, the
   // continuum parameters and every existing run folder.
   const continuum::RiserParams params = continuum::riser_params(riser_scene);

@@ -84,6 +84,7 @@ bad() {
 bad "--replicates 0" "--replicates = 0: must be in [1, 1000]" -- "$CLI" figure4 --out "$TMP/none" --replicates 0
 bad "--eps-s 0.7" "--eps-s = 0.7: must be in (0, 0.64)" -- "$CLI" figure4 --out "$TMP/none" --eps-s 0.7
 bad "--input-samples -1" "--input-samples = -1: must be in [0, 1e+05]" -- "$CLI" figure4 --out "$TMP/none" --input-samples -1
+bad "--eps-s twice" "--eps-s = 0.01: given twice" -- "$CLI" figure4 --out "$TMP/none" --eps-s 0.01 0.02 0.01
 bad "--jobs -1" "--jobs = -1: must be in [0, 4096]" -- "$CLI" figure4 --out "$TMP/none" --jobs -1
 bad "missing inputs" "$TMP/missing.csv" -- "$CLI" figure4 --quick --out "$TMP/none" --inputs "$TMP/missing.csv"
 bad "quick and full" "at most one of --quick and --full" -- "$CLI" figure4 --quick --full --out "$TMP/none"
