@@ -59,6 +59,13 @@ find_package(nlohmann_json 3.11 QUIET)
 cohbench_require(nlohmann_json nlohmann-json3-dev)
 find_package(toml11 QUIET)
 cohbench_require(toml11 libtoml11-dev)
+# FFTW 3 (the gas pressure solve's FFT preconditioner): Debian ships its pkg-config file, not a
+# CMake package.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
+endif()
+cohbench_require(FFTW3 libfftw3-dev)
 if(COHBENCH_OPENMP)
   find_package(OpenMP QUIET)
 endif()
@@ -98,7 +105,13 @@ target_include_directories(cohbench_lib PUBLIC src)
 target_compile_definitions(cohbench_lib PUBLIC
   COHBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(cohbench_lib PUBLIC Eigen3::Eigen GSL::gsl Boost::headers
-                      nlohmann_json::nlohmann_json toml11::toml11)
+                      nlohmann_json::nlohmann_json toml11::toml11 PkgConfig::FFTW3)
+# Eigen would otherwise run its sparse matrix-vector products on every OpenMP thread whatever
+# --threads says, and the idle thread spins between them: a riser-dem run with --threads 1
+# burned 1.4 cores (28 % of its samples in libgomp's spin loop, perf, build 023bd1d), stealing
+# from the run on the other core. The gas solve is serial by design (docs/theory-riser-dem.md
+# section 6); the DEM engine's own threads are unaffected.
+target_compile_definitions(cohbench_lib PUBLIC EIGEN_DONT_PARALLELIZE)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(cohbench_lib PUBLIC OpenMP::OpenMP_CXX)
   target_compile_definitions(cohbench_lib PUBLIC COHBENCH_HAVE_OPENMP=1)

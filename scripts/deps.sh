@@ -7,10 +7,12 @@
 # libboost-program-options-dev (GNU long options), libgtest-dev (unit tests), libbenchmark-dev
 # (benchmarks), gnuplot-nox (figures), libtoml11-dev (scene files: a maintained, header-only TOML
 # parser with line numbers in its errors), nlohmann-json3-dev (JSON output: the standard C++ JSON
-# library), clang + libclang-rt-14-dev (libFuzzer and its sanitizer runtimes).
+# library), libfftw3-dev (the gas pressure solve's FFT preconditioner: real-to-complex 3-D
+# transforms of any size, 8x faster than Eigen's bundled kissfft on the riser grid), clang +
+# libclang-rt-14-dev (libFuzzer and its sanitizer runtimes).
 COHBENCH_PACKAGES=(cmake ninja-build g++ git pkg-config libeigen3-dev libgsl-dev libboost-dev
   libboost-program-options-dev libgtest-dev libbenchmark-dev gnuplot-nox libtoml11-dev
-  nlohmann-json3-dev clang libclang-rt-14-dev)
+  nlohmann-json3-dev libfftw3-dev clang libclang-rt-14-dev)
 
 cohbench_ensure_deps() {
   local missing=()

@@ -55,6 +55,32 @@ TEST(GridFilter, RowsAndColumnsSumToOneAndItIsSymmetric) {
   EXPECT_NEAR(field[g.index(7, 0, 5)], other[g.index(3, 5, 2)], 1e-17);
 }
 
+TEST(GridFilter, ApplyIsTheSeparableCirculantSum) {
+  // G f = sum_{p,q,r} G_x(p) G_y(q) G_z(r) f(i+p, j+q, k+r), periodic, on a grid whose kernel wraps
+  // one axis (6 cells) and not the others: the fast layout must give the textbook triple sum.
+  const auto g = small_grid();
+  for (const double sigma : {1.7e-4, 0.6e-4}) {
+    const GridFilter flt(g, sigma);
+    std::vector<double> f(g.size());
+    for (std::size_t k = 0; k < f.size(); ++k) f[k] = std::sin(0.37 * static_cast<double>(k)) + 0.2 * std::cos(1.3 * k);
+    std::vector<double> fast = f;
+    flt.apply(fast);
+    const int nx = g.n(0), ny = g.n(1), nz = g.n(2);
+    double worst = 0.0;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          double s = 0.0;
+          for (int r = 0; r < nz; ++r)
+            for (int q = 0; q < ny; ++q)
+              for (int p = 0; p < nx; ++p)
+                s += flt.entry(0, p - i) * flt.entry(1, q - j) * flt.entry(2, r - k) * f[g.index(p, q, r)];
+          worst = std::max(worst, std::abs(s - fast[g.index(i, j, k)]));
+        }
+    EXPECT_LT(worst, 1e-14) << "sigma = " << sigma;
+  }
+}
+
 TEST(GridFilter, RefusesNegativeWidth) { EXPECT_THROW(GridFilter(small_grid(), -1.0), InvalidParameter); }
 
 TEST(Transfer, DepositConservesAndGatherIsItsTranspose) {

@@ -61,28 +61,47 @@ double GridFilter::symbol(int axis, double k) const {
 
 void GridFilter::apply(std::vector<double>& f) const {
   if (sigma_ == 0.0) return;
+  // out(i) = sum over the circulant's nonzero offsets m, in their stored order, of c_m f(i + m mod n):
+  // the loops run over i innermost (contiguous, so the compiler vectorises them) and every output
+  // is the same sequence of additions in every layout, so the result does not depend on how the
+  // loops are arranged.
   const int n[3] = {grid_->n(0), grid_->n(1), grid_->n(2)};
-  const std::size_t stride[3] = {1, static_cast<std::size_t>(n[0]), static_cast<std::size_t>(n[0]) * n[1]};
-  for (int a = 0; a < 3; ++a) {
-    const int na = n[a];
-    const int b = (a + 1) % 3, d = (a + 2) % 3;
-    line_.resize(static_cast<std::size_t>(na));
-    out_.resize(static_cast<std::size_t>(na));
-    for (int jb = 0; jb < n[b]; ++jb)
-      for (int jd = 0; jd < n[d]; ++jd) {
-        const std::size_t base = jb * stride[b] + jd * stride[d];
-        for (int i = 0; i < na; ++i) line_[static_cast<std::size_t>(i)] = f[base + i * stride[a]];
-        for (int i = 0; i < na; ++i) {
-          double s = 0.0;
-          for (const auto& [m, cm] : nz_[static_cast<std::size_t>(a)]) {
-            int k = i + m;
-            if (k >= na) k -= na;
-            s += cm * line_[static_cast<std::size_t>(k)];
-          }
-          out_[static_cast<std::size_t>(i)] = s;
-        }
-        for (int i = 0; i < na; ++i) f[base + i * stride[a]] = out_[static_cast<std::size_t>(i)];
+  const std::size_t total = grid_->size();
+  out_.resize(total);
+  double* dst_all = out_.data();
+  // x: lines of nx contiguous values; the offset m splits each line into i < nx - m and the wrap
+  {
+    const int na = n[0];
+    for (std::size_t base = 0; base < total; base += static_cast<std::size_t>(na)) {
+      const double* src = f.data() + base;
+      double* dst = dst_all + base;
+      for (int i = 0; i < na; ++i) dst[i] = 0.0;
+      for (const auto& [m, cm] : nz_[0]) {
+        const int split = na - m;
+        for (int i = 0; i < split; ++i) dst[i] += cm * src[i + m];
+        for (int i = split; i < na; ++i) dst[i] += cm * src[i + m - na];
       }
+    }
+    f.swap(out_);
+  }
+  // y and z: each output plane of `stride` values (the axes below) is a sum of whole input planes
+  for (int a = 1; a < 3; ++a) {
+    const int na = n[a];
+    const std::size_t stride = a == 1 ? static_cast<std::size_t>(n[0]) : static_cast<std::size_t>(n[0]) * n[1];
+    const std::size_t block = stride * static_cast<std::size_t>(na);
+    dst_all = out_.data();
+    for (std::size_t base = 0; base < total; base += block)
+      for (int i = 0; i < na; ++i) {
+        double* dst = dst_all + base + static_cast<std::size_t>(i) * stride;
+        for (std::size_t l = 0; l < stride; ++l) dst[l] = 0.0;
+        for (const auto& [m, cm] : nz_[static_cast<std::size_t>(a)]) {
+          int k = i + m;
+          if (k >= na) k -= na;
+          const double* src = f.data() + base + static_cast<std::size_t>(k) * stride;
+          for (std::size_t l = 0; l < stride; ++l) dst[l] += cm * src[l];
+        }
+      }
+    f.swap(out_);
   }
 }
 

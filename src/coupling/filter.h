@@ -62,7 +62,7 @@ class GridFilter {
   std::array<std::vector<double>, 3> w_;  // w_[a][m], m = 0..M (symmetric)
   std::array<std::vector<double>, 3> circ_, circ2_;  // circ_[a][m], m = 0..n_a-1; circ2_ = circ_ * circ_
   std::array<std::vector<std::pair<int, double>>, 3> nz_;  // nonzero (offset, weight) of circ_
-  mutable std::vector<double> line_, out_;
+  mutable std::vector<double> out_;  // the pass's output, swapped with the field
 };
 
 /// The per-particle stencils of one configuration and the transfer operators built on them.

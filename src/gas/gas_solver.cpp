@@ -90,7 +90,8 @@ void GasSolver::face_fractions(const std::vector<double>& eps, FaceField& eps_f)
 void GasSolver::set_eps(const std::vector<double>& eps, EpsUpdate keep) {
   require_size(eps, grid_.size(), "GasSolver::set_eps eps");
   for (std::size_t c = 0; c < eps.size(); ++c)
-    require_in_range("GasSolver::set_eps eps[" + std::to_string(c) + "]", eps[c], Range::open_closed(0.0, 1.0), "");
+    if (!(eps[c] > 0.0 && eps[c] <= 1.0))
+      require_in_range("GasSolver::set_eps eps[" + std::to_string(c) + "]", eps[c], Range::open_closed(0.0, 1.0), "");
   FaceField old = eps_f_;
   eps_ = eps;
   face_fractions(eps_, eps_f_);
@@ -103,7 +104,9 @@ void GasSolver::set_eps_rate(const std::vector<double>& r) {
   require_size(r, grid_.size(), "GasSolver::set_eps_rate deps_dt");
   double sum = 0, abs_sum = 0;
   for (std::size_t c = 0; c < r.size(); ++c) {
-    require_in_range("GasSolver::set_eps_rate deps_dt[" + std::to_string(c) + "]", r[c], Range{}, "1/s");
+    // the message (and its name) is built only for a bad value: this runs once per coupling interval
+    if (!std::isfinite(r[c]))
+      require_in_range("GasSolver::set_eps_rate deps_dt[" + std::to_string(c) + "]", r[c], Range{}, "1/s");
     sum += r[c];
     abs_sum += std::abs(r[c]);
   }
@@ -133,8 +136,9 @@ void GasSolver::set_velocity(const FaceField& u) {
     const auto& ua = u[static_cast<std::size_t>(a)];
     require_size(ua, grid_.size(), std::string("GasSolver::set_velocity u_") + axis_name(a));
     for (std::size_t c = 0; c < ua.size(); ++c)
-      require_in_range(std::string("GasSolver::set_velocity u_") + axis_name(a) + "[" + std::to_string(c) + "]", ua[c],
-                       Range{}, "m/s");
+      if (!std::isfinite(ua[c]))
+        require_in_range(std::string("GasSolver::set_velocity u_") + axis_name(a) + "[" + std::to_string(c) + "]",
+                         ua[c], Range{}, "m/s");
   }
   u_ = u;
 }
@@ -179,15 +183,18 @@ Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps,
                              FaceField& r) {
   const std::size_t n = grid_.size();
   const double rho = params_.density, mu = params_.viscosity;
+  const double h[3] = {grid_.h(0), grid_.h(1), grid_.h(2)};
+  using Off = std::array<std::ptrdiff_t, 3>;
+  auto at = [](std::size_t c, std::ptrdiff_t o) { return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o); };
   // div u per cell (for the (2/3) div u I part of tau)
-  for (std::size_t c = 0; c < n; ++c) {
+  grid_.for_each_cell([&](std::size_t c, const Off& up, const Off&) {
     double d = 0;
     for (int b = 0; b < 3; ++b) {
       const auto& ub = u[static_cast<std::size_t>(b)];
-      d += (ub[grid_.plus(c, b)] - ub[c]) / grid_.h(b);
+      d += (ub[at(c, up[static_cast<std::size_t>(b)])] - ub[c]) / h[b];
     }
     div_[c] = d;
-  }
+  });
   const FaceField* src = &src_;
   if (source_fn_) {
     source_fn_(t, src_work_);
@@ -212,26 +219,28 @@ Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps,
       const auto& mb_eps = eps_f[sb];
       // F[c]: flux of a-momentum through the upper b-side of the control volume of a-face c,
       // advective (rho eps u_b u_a) minus viscous (tau_ab). [Morinishi1998]
-      for (std::size_t c = 0; c < n; ++c) {
-        double f;
-        if (a == b) {  // at the centre of cell c
-          const std::size_t cp = grid_.plus(c, a);
+      if (a == b) {  // at the centre of cell c
+        grid_.for_each_cell([&](std::size_t c, const Off& up, const Off&) {
+          const std::size_t cp = at(c, up[sa]);
           const double m = 0.5 * (eps_f[sa][c] * ua[c] + eps_f[sa][cp] * ua[cp]);
           const double adv = rho * m * 0.5 * (ua[c] + ua[cp]);
-          const double tau = eps[c] * mu * (2 * (ua[cp] - ua[c]) / grid_.h(a) - kStokesBulk * div_[c]);
-          f = adv - tau;
-        } else {  // at the edge between a-faces c and c + e_b
-          const std::size_t cb = grid_.plus(c, b), cba = grid_.minus(cb, a), ca = grid_.minus(c, a);
+          const double tau = eps[c] * mu * (2 * (ua[cp] - ua[c]) / h[a] - kStokesBulk * div_[c]);
+          work_[c] = adv - tau;
+        });
+      } else {  // at the edge between a-faces c and c + e_b
+        grid_.for_each_cell([&](std::size_t c, const Off& up, const Off& down) {
+          const std::size_t cb = at(c, up[sb]), cba = at(cb, down[sa]), ca = at(c, down[sa]);
           const double m = 0.5 * (mb_eps[cb] * ub[cb] + mb_eps[cba] * ub[cba]);
           const double adv = rho * m * 0.5 * (ua[c] + ua[cb]);
           const double e_edge = 0.25 * (eps[c] + eps[ca] + eps[cb] + eps[cba]);
-          const double tau = e_edge * mu * ((ua[cb] - ua[c]) / grid_.h(b) + (ub[cb] - ub[cba]) / grid_.h(a));
-          f = adv - tau;
-        }
-        work_[c] = f;
+          const double tau = e_edge * mu * ((ua[cb] - ua[c]) / h[b] + (ub[cb] - ub[cba]) / h[a]);
+          work_[c] = adv - tau;
+        });
       }
-      const double ih = 1 / grid_.h(b);
-      for (std::size_t c = 0; c < n; ++c) ra[c] -= (work_[c] - work_[grid_.minus(c, b)]) * ih;  // [Kellogg2023, Eq. (31)]
+      const double ih = 1 / h[b];
+      grid_.for_each_cell([&](std::size_t c, const Off&, const Off& down) {
+        ra[c] -= (work_[c] - work_[at(c, down[sb])]) * ih;  // [Kellogg2023, Eq. (31)]
+      });
     }
   }
   return ext;

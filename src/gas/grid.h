@@ -74,6 +74,29 @@ class PeriodicGrid {
   std::size_t plus(std::size_t c, int axis) const { return plus_[static_cast<std::size_t>(axis)][c]; }
   std::size_t minus(std::size_t c, int axis) const { return minus_[static_cast<std::size_t>(axis)][c]; }
   std::array<int, 3> ijk(std::size_t c) const;
+  /// Calls f(c, up, down) for every cell c in index order, with up[a] / down[a] the index offsets
+  /// of its periodic neighbours along axis a (plus(c, a) = c + up[a], minus(c, a) = c + down[a]).
+  /// Computed from (i, j, k) in registers: the stencil loops' fast path (no table loads).
+  template <class F>
+  void for_each_cell(F&& f) const {
+    const int nx = spec_.cells[0], ny = spec_.cells[1], nz = spec_.cells[2];
+    const std::ptrdiff_t sy = nx, sz = static_cast<std::ptrdiff_t>(nx) * ny;
+    std::size_t c = 0;
+    std::array<std::ptrdiff_t, 3> up{}, down{};
+    for (int k = 0; k < nz; ++k) {
+      up[2] = k + 1 < nz ? sz : -(nz - 1) * sz;
+      down[2] = k > 0 ? -sz : (nz - 1) * sz;
+      for (int j = 0; j < ny; ++j) {
+        up[1] = j + 1 < ny ? sy : -(ny - 1) * sy;
+        down[1] = j > 0 ? -sy : (ny - 1) * sy;
+        for (int i = 0; i < nx; ++i, ++c) {
+          up[0] = i + 1 < nx ? 1 : -(nx - 1);
+          down[0] = i > 0 ? -1 : nx - 1;
+          f(c, up, down);
+        }
+      }
+    }
+  }
 
   /// Position [m] of node c of a lattice.
   Vec3 node_position(std::size_t c, Location loc) const;

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <unsupported/Eigen/FFT>
+#include <fftw3.h>
+#include <mutex>
 
 #include "core/error.h"
 #include "core/validate.h"
@@ -27,60 +28,104 @@ Preconditioner preconditioner_from_string(const std::string& s) {
   throw InvalidParameter("gas preconditioner = \"" + s + "\": must be one of jacobi, incomplete_cholesky, fft");
 }
 
+// FFTW's planner is not thread-safe (its execute is): plans are made and destroyed under a lock,
+// so that solvers may be built in several threads at once.
+namespace {
+std::mutex& fftw_planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+struct FftPreconditioner::Fftw {
+  std::size_t n_real = 0, n_half = 0;
+  double* real = nullptr;
+  fftw_complex* half = nullptr;
+  fftw_plan fwd = nullptr, inv = nullptr;
+  Fftw(int nx, int ny, int nz) {
+    // cohbench's layout is x fastest (index = i + nx (j + ny k)): FFTW's row-major (nz, ny, nx)
+    n_real = static_cast<std::size_t>(nx) * ny * nz;
+    n_half = static_cast<std::size_t>(nx / 2 + 1) * ny * nz;
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    real = fftw_alloc_real(n_real);
+    half = fftw_alloc_complex(n_half);
+    if (real == nullptr || half == nullptr) {
+      fftw_free(real);
+      fftw_free(half);
+      throw NumericalFailure("gas FFT preconditioner: FFTW could not allocate its buffers");
+    }
+    fwd = fftw_plan_dft_r2c_3d(nz, ny, nx, real, half, FFTW_ESTIMATE);
+    inv = fftw_plan_dft_c2r_3d(nz, ny, nx, half, real, FFTW_ESTIMATE);
+    if (fwd == nullptr || inv == nullptr) {
+      release();
+      throw NumericalFailure("gas FFT preconditioner: FFTW could not plan the transforms");
+    }
+  }
+  ~Fftw() {
+    std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+    release();
+  }
+  Fftw(const Fftw&) = delete;
+  Fftw& operator=(const Fftw&) = delete;
+
+ private:
+  void release() {
+    if (fwd) fftw_destroy_plan(fwd);
+    if (inv) fftw_destroy_plan(inv);
+    fftw_free(real);
+    fftw_free(half);
+    fwd = inv = nullptr;
+    real = nullptr;
+    half = nullptr;
+  }
+};
+
+FftPreconditioner::FftPreconditioner() = default;
+FftPreconditioner::~FftPreconditioner() = default;
+
 void FftPreconditioner::set_grid(const PeriodicGrid* grid) {
   grid_ = grid;
-  const std::size_t n = grid_->size();
-  eig_.assign(n, 0.0);
+  const int nx = grid_->n(0), ny = grid_->n(1), nz = grid_->n(2);
+  fftw_ = std::make_unique<Fftw>(nx, ny, nz);
   sum_ih2_ = 0;
   for (int a = 0; a < 3; ++a) sum_ih2_ += 1 / (grid_->h(a) * grid_->h(a));
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto m = grid_->ijk(c);
-    double mu = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double s = std::sin(M_PI * m[static_cast<std::size_t>(a)] / grid_->n(a));
-      mu += 4 * s * s / (grid_->h(a) * grid_->h(a));
-    }
-    eig_[c] = mu;
-  }
-  inv_eig_.assign(n, 0.0);
+  // eigenvalues of -L_1 on FFTW's half spectrum (kz, ky, kx), kx = 0..nx/2 fastest
+  const int hx = nx / 2 + 1;
+  eig_.assign(fftw_->n_half, 0.0);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < hx; ++i) {
+        const int m[3] = {i, j, k};
+        double mu = 0;
+        for (int a = 0; a < 3; ++a) {
+          const double s = std::sin(M_PI * m[a] / grid_->n(a));
+          mu += 4 * s * s / (grid_->h(a) * grid_->h(a));
+        }
+        eig_[static_cast<std::size_t>(i) + static_cast<std::size_t>(hx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * k)] = mu;
+      }
+  inv_eig_.assign(fftw_->n_half, 0.0);
 }
 
 void FftPreconditioner::set_scale(double mean_diagonal) {
-  // the diagonal of -L_eps is sum_a (eps_f+ + eps_f-)/h_a^2, so eps_ref = mean diagonal / (2 sum 1/h^2)
+  // the diagonal of -L_eps is sum_a (eps_f+ + eps_f-)/h_a^2, so eps_ref = mean diagonal / (2 sum 1/h^2);
+  // FFTW's inverse is unnormalised: the 1/N of the inverse transform is folded in here
   const double eps_ref = mean_diagonal / (2 * sum_ih2_);
-  for (std::size_t c = 0; c < eig_.size(); ++c) inv_eig_[c] = c == 0 ? 0.0 : 1 / (eps_ref * eig_[c]);
+  const double n = static_cast<double>(fftw_->n_real);
+  for (std::size_t c = 0; c < eig_.size(); ++c) inv_eig_[c] = c == 0 ? 0.0 : 1 / (eps_ref * eig_[c] * n);
 }
 
 Eigen::VectorXd FftPreconditioner::solve(const Eigen::VectorXd& r) const {
-  // 3-D DFT as 1-D transforms along x, y, z (Eigen FFT, kissfft: any n), divide, inverse.
-  const int nx = grid_->n(0), ny = grid_->n(1), nz = grid_->n(2);
-  const std::size_t n = grid_->size();
-  std::vector<std::complex<double>> w(n);
-  for (std::size_t c = 0; c < n; ++c) w[c] = r(static_cast<Eigen::Index>(c));
-  thread_local Eigen::FFT<double> fft;
-  thread_local std::vector<std::complex<double>> line_in, line_out;
-  auto pass = [&](int axis, bool inverse) {
-    const int len = grid_->n(axis);
-    line_in.resize(static_cast<std::size_t>(len));
-    line_out.resize(static_cast<std::size_t>(len));
-    const std::size_t stride = axis == 0 ? 1 : axis == 1 ? static_cast<std::size_t>(nx) : static_cast<std::size_t>(nx) * ny;
-    const int o1 = axis == 0 ? ny : nx, o2 = axis == 2 ? ny : nz;
-    for (int q2 = 0; q2 < o2; ++q2)
-      for (int q1 = 0; q1 < o1; ++q1) {
-        const std::size_t base = axis == 0 ? grid_->index(0, q1, q2) : axis == 1 ? grid_->index(q1, 0, q2) : grid_->index(q1, q2, 0);
-        for (int i = 0; i < len; ++i) line_in[static_cast<std::size_t>(i)] = w[base + stride * static_cast<std::size_t>(i)];
-        if (inverse)
-          fft.inv(line_out.data(), line_in.data(), len);
-        else
-          fft.fwd(line_out.data(), line_in.data(), len);
-        for (int i = 0; i < len; ++i) w[base + stride * static_cast<std::size_t>(i)] = line_out[static_cast<std::size_t>(i)];
-      }
-  };
-  for (int a = 0; a < 3; ++a) pass(a, false);
-  for (std::size_t c = 0; c < n; ++c) w[c] *= inv_eig_[c];
-  for (int a = 0; a < 3; ++a) pass(a, true);
-  Eigen::VectorXd z(static_cast<Eigen::Index>(n));
-  for (std::size_t c = 0; c < n; ++c) z(static_cast<Eigen::Index>(c)) = w[c].real();
+  // z = (-eps_ref L_1)^+ r: forward real-to-complex transform, divide, inverse
+  Fftw& f = *fftw_;
+  for (std::size_t c = 0; c < f.n_real; ++c) f.real[c] = r(static_cast<Eigen::Index>(c));
+  fftw_execute(f.fwd);
+  for (std::size_t c = 0; c < f.n_half; ++c) {
+    f.half[c][0] *= inv_eig_[c];
+    f.half[c][1] *= inv_eig_[c];
+  }
+  fftw_execute(f.inv);
+  Eigen::VectorXd z(static_cast<Eigen::Index>(f.n_real));
+  for (std::size_t c = 0; c < f.n_real; ++c) z(static_cast<Eigen::Index>(c)) = f.real[c];
   return z;
 }
 

@@ -19,8 +19,13 @@
 //     diagonal in the discrete Fourier basis, eigenvalues sum_a 4 sin^2(pi m_a/n_a)/h_a^2), with the
 //     zero mode set to 0 so that the iterates stay in the zero-mean subspace. It is exact for a
 //     uniform eps_g (one iteration) and needs about (max eps/min eps)^(1/2)-scaled iterations
-//     otherwise, independent of the grid. FFTs: Eigen's unsupported FFT module (kissfft backend);
-//     stop at relative residual
+//     otherwise, independent of the grid. FFTs: FFTW 3 real-to-complex / complex-to-real 3-D
+//     transforms (half the work of a complex transform of real data; planned once per grid with
+//     FFTW_ESTIMATE, so that the plan, and hence every result, is the same in every run: a
+//     measured plan could pick another algorithm and change the round-off). Up to build 023bd1d
+//     the transforms were Eigen's unsupported kissfft (complex, 3.5x slower per unfiltered gas
+//     step on the Table 3 grid: benchmarks/results/gas_solver.md); the preconditioner is the same
+//     operator, the iterates differ only in round-off. Stop at relative residual
 //     ||b' - A x|| / ||b'|| <= tolerance. The sparsity pattern is built once; update() refills the
 //     values from eps_f and refactors the preconditioner.
 //   Units: phi in the unit of b times m^2 divided by the unit of eps (-); the caller scales.
@@ -54,6 +59,10 @@ struct PoissonStats {
 /// matrix it is given. set_grid() must be called before compute().
 class FftPreconditioner {
  public:
+  FftPreconditioner();
+  ~FftPreconditioner();
+  FftPreconditioner(const FftPreconditioner&) = delete;
+  FftPreconditioner& operator=(const FftPreconditioner&) = delete;
   void set_grid(const PeriodicGrid* grid);
   template <typename MatType>
   FftPreconditioner& analyzePattern(const MatType&) { return *this; }
@@ -73,9 +82,11 @@ class FftPreconditioner {
 
  private:
   void set_scale(double mean_diagonal);
+  struct Fftw;  // the FFTW plans and their aligned buffers (pressure_poisson.cpp)
   const PeriodicGrid* grid_ = nullptr;
-  std::vector<double> inv_eig_;  ///< 1 / (eps_ref mu_m), 0 for the zero mode
-  std::vector<double> eig_;      ///< mu_m = sum_a 4 sin^2(pi m_a/n_a)/h_a^2
+  std::unique_ptr<Fftw> fftw_;
+  std::vector<double> inv_eig_;  ///< 1 / (eps_ref mu_m N) on the half spectrum, 0 for the zero mode
+  std::vector<double> eig_;      ///< mu_m = sum_a 4 sin^2(pi m_a/n_a)/h_a^2 on the half spectrum
   double sum_ih2_ = 0;
 };
 
