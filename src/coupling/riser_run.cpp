@@ -4,10 +4,12 @@
 //   stats.json      cohbench-riser-dem-stats/1: the summary plus the spec and cost split
 //   summary.json    what --json prints (keys of issue 13, docs/theory-riser-dem.md)
 //   checkpoint.json every riser.checkpoint_interval and at the end
-//   snapshots/      particles_NNNNNN.vtk and gas_NNNNNN.vtk (legacy VTK, ParaView) when asked
+//   snapshots/      particles_NNNNNN.vtk and gas_NNNNNN.vtk (legacy VTK) when asked, indexed with
+//                   their simulated times by particles.vtk.series and gas.vtk.series (ParaView)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -190,6 +192,10 @@ class RiserRun {
       next_checkpoint_ = checkpoint->at("next_checkpoint").get<double>();
       next_snapshot_ = checkpoint->at("next_snapshot").get<double>();
       snapshot_index_ = checkpoint->at("snapshot_index").get<int>();
+      if (checkpoint->contains("snapshot_times"))
+        snapshot_times_ = checkpoint->at("snapshot_times").get<std::vector<double>>();
+      else  // checkpoints before the .series files: the times are in the snapshots' headers
+        snapshot_times_ = snapshot_times_from_headers();
       run_commits_ = checkpoint->at("run_commits").get<std::vector<std::string>>();
       wall_before_ = checkpoint->at("wall_s").get<double>();
       opt_.snapshot_interval_s = checkpoint->at("snapshot_interval").get<double>();
@@ -245,8 +251,49 @@ class RiserRun {
     std::snprintf(name, sizeof name, "%06d", snapshot_index_);
     write_file_atomic(opt_.out_dir / "snapshots" / (std::string("particles_") + name + ".vtk"), vtk_particles(riser_->system()));
     write_file_atomic(opt_.out_dir / "snapshots" / (std::string("gas_") + name + ".vtk"), vtk_gas(riser_->gas()));
+    snapshot_times_.resize(static_cast<std::size_t>(snapshot_index_));
+    snapshot_times_.push_back(riser_->time());
     ++snapshot_index_;
     next_snapshot_ += opt_.snapshot_interval_s;
+    write_snapshot_series();
+  }
+
+  // ParaView's file-series index (ParaView >= 5.5): one JSON list of (file, simulated time [s])
+  // per kind, so that the time axis is the run's time, not the file number. A .pvd collection
+  // would not do: its reader (vtkXMLCollectionReader) opens VTK XML files only, and the snapshots
+  // are legacy VTK (docs/theory-riser-dem.md, "Outputs").
+  void write_snapshot_series() const {
+    for (const char* kind : {"particles", "gas"}) {
+      Json files = Json::array();
+      for (std::size_t k = 0; k < snapshot_times_.size(); ++k) {
+        char name[48];
+        std::snprintf(name, sizeof name, "%s_%06zu.vtk", kind, k);
+        files.push_back({{"name", name}, {"time", snapshot_times_[k]}});
+      }
+      const Json series = {{"file-series-version", "1.0"}, {"files", files}};
+      write_file_atomic(opt_.out_dir / "snapshots" / (std::string(kind) + ".vtk.series"), series.dump(1) + "\n");
+    }
+  }
+
+  // The simulated times of the snapshots already written (indices 0 .. snapshot_index_ - 1), from
+  // the second line of each particle file ("cohbench riser-dem particles t = T s").
+  std::vector<double> snapshot_times_from_headers() const {
+    std::vector<double> t;
+    for (int k = 0; k < snapshot_index_; ++k) {
+      char name[48];
+      std::snprintf(name, sizeof name, "particles_%06d.vtk", k);
+      const auto path = opt_.out_dir / "snapshots" / name;
+      std::ifstream in(path);
+      std::string line1, line2;
+      std::getline(in, line1);
+      std::getline(in, line2);
+      const auto at = line2.find("t = ");
+      if (!in || at == std::string::npos)
+        throw std::runtime_error("riser-dem --resume: snapshot " + path.string() +
+                        " is missing or has no \"t = \" header line; its time is needed for the .vtk.series index");
+      t.push_back(std::stod(line2.substr(at + 4)));
+    }
+    return t;
   }
 
   std::string generator() const {
@@ -269,6 +316,7 @@ class RiserRun {
     j["next_checkpoint"] = next_checkpoint_;
     j["next_snapshot"] = next_snapshot_;
     j["snapshot_index"] = snapshot_index_;
+    j["snapshot_times"] = snapshot_times_;
     j["snapshot_interval"] = opt_.snapshot_interval_s;
     j["run_commits"] = run_commits_;
     j["wall_s"] = wall_;
@@ -422,6 +470,7 @@ class RiserRun {
   Series series_;
   double next_output_ = 0, next_checkpoint_ = 0, next_snapshot_ = 0;
   int snapshot_index_ = 0;
+  std::vector<double> snapshot_times_;  // [s], one per snapshot written
   std::vector<std::string> run_commits_;
   double wall_before_ = 0, wall_ = 0;
 };

@@ -62,4 +62,29 @@ assert not diff, diff
 PY
 checks=$((checks + 1))
 expect_rc 0 "resume of a finished run" -- "$CLI" riser-dem --resume "$TMP/a" --json
+# snapshots: legacy VTK files and ParaView's .vtk.series index with the simulated times, kept
+# whole across a resume, also from a checkpoint written before the index existed (the times are
+# then read back from the snapshots' headers)
+# shellcheck disable=SC2086
+expect_rc 0 "snapshot run, stopped" -- "$CLI" riser-dem --eps-s 0.01 --out "$TMP/s" --duration 0.004 $TINY --snapshots 0.001 --stop-after 0.002
+python3 - "$TMP/s/checkpoint.json" <<'PY' || { echo "FAIL: could not strip snapshot_times"; fails=$((fails + 1)); }
+import json, sys
+d = json.load(open(sys.argv[1])); del d["snapshot_times"]; json.dump(d, open(sys.argv[1], "w"))
+PY
+expect_rc 0 "snapshot run, resumed from an old-format checkpoint" -- "$CLI" riser-dem --resume "$TMP/s"
+python3 - "$TMP/s" <<'PY' || { echo "FAIL: snapshot series"; fails=$((fails + 1)); }
+import json, os, sys
+d = sys.argv[1]
+for kind in ("particles", "gas"):
+    s = json.load(open(os.path.join(d, "snapshots", kind + ".vtk.series")))
+    assert s["file-series-version"] == "1.0"
+    names = [f["name"] for f in s["files"]]
+    times = [f["time"] for f in s["files"]]
+    assert names == ["%s_%06d.vtk" % (kind, k) for k in range(5)], names
+    for n, t in zip(names, times):
+        head = open(os.path.join(d, "snapshots", n)).read(200).splitlines()[1]
+        assert abs(float(head.split("t = ")[1].split()[0]) - t) <= 1e-8 * max(t, 1e-3), (n, t, head)
+    assert all(abs(t - 1e-3 * k) < 1.1e-3 for k, t in enumerate(times)) and times == sorted(times), times
+PY
+checks=$((checks + 1))
 finish
