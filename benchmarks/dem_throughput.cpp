@@ -11,7 +11,15 @@
 // writes the same initial state as a LAMMPS data file (atom_style sphere, triclinic box);
 //   bench_dem_throughput --peer-run STEPS --particles N --eps E [--seed S] [--threads T]
 // runs that state in the engine and prints throughput and the steady theta.
-// Results: benchmarks/results/dem_throughput.md.
+//   bench_dem_throughput --write-lammps-riser FILE --eps E [--seed S] [--theta T]
+//   bench_dem_throughput --peer-riser STEPS --eps E [--seed S] [--theta T] [--threads T]
+// the same for the riser's particles-only box (issue 13, "Performance"): the Table 3 box
+// W x H x W of the riser scene (`unbounded-riser`, its contact law, dt and skin), N from eps_s,
+// cohesion off (LAMMPS has no capillary bridge), no gas, no gravity (in the riser the mean
+// pressure gradient carries the weight), random velocities of variance T [m^2/s^2] per component
+// (default 1e-3, the riser's developed singlet theta), fully periodic, no shear: a cooling
+// granular gas, timed over STEPS steps (benchmarks/lammps/run_riser_peer.sh, in.riser).
+// Results: benchmarks/results/dem_throughput.md, benchmarks/results/riser_dem.md.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -23,7 +31,9 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "coupling/riser_dem.h"
 #include "dem/gas_runs.h"
+#include "scene/scene.h"
 
 using namespace cohbench;
 
@@ -125,9 +135,79 @@ int peer_run(int n, double eps, std::uint64_t seed, std::int64_t steps, int thre
   return 0;
 }
 
+/// The riser's particles-only box (see the header): its engine configuration and initial state.
+dem::DemSystem riser_box_system(double eps, std::uint64_t seed, double theta, int threads) {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  sc.set("riser.solids_fraction", eps);
+  sc.set("cohesion.enabled", false);
+  const auto spec = coupling::riser_dem_spec(sc);
+  dem::DemConfig cfg = spec.dem;
+  cfg.threads = threads;
+  dem::InitialState init;
+  init.particles = spec.particles;
+  init.diameter_m = spec.diameter_m;
+  init.density_kg_m3 = spec.density_kg_m3;
+  init.random_velocity_m_s = std::sqrt(theta);
+  return dem::DemSystem(cfg, dem::random_particles(cfg, init, seed));
+}
+
+/// LAMMPS data file of the riser box (orthogonal box; atom_style sphere).
+int write_lammps_riser(const std::string& path, double eps, std::uint64_t seed, double theta) {
+  auto sys = riser_box_system(eps, seed, theta, 1);
+  const auto box = sys.config().box();
+  const int n = sys.size();
+  std::ostringstream o;
+  o.precision(17);
+  o << "cohbench riser particles-only box (N = " << n << ", eps_s = " << eps << ", seed " << seed << ")\n\n";
+  o << n << " atoms\n1 atom types\n\n";
+  o << "0 " << box[0] << " xlo xhi\n0 " << box[1] << " ylo yhi\n0 " << box[2] << " zlo zhi\n\n";
+  o << "Atoms # sphere\n\n";
+  const double density = sys.masses()[0] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(sys.radii()[0], 3));
+  for (int i = 0; i < n; ++i)
+    o << i + 1 << " 1 " << 2.0 * sys.radii()[i] << ' ' << density << ' ' << sys.x()[i] << ' ' << sys.y()[i] << ' '
+      << sys.z()[i] << '\n';
+  o << "\nVelocities\n\n";
+  for (int i = 0; i < n; ++i) o << i + 1 << ' ' << sys.vx()[i] << ' ' << sys.vy()[i] << ' ' << sys.vz()[i] << " 0 0 0\n";
+  write_file_atomic(path, o.str());
+  std::printf("wrote %s: N = %d, box %.17g x %.17g x %.17g m, dt = %.17g s, skin = %.17g m, restitution = %.6g, "
+              "integrator %s\n",
+              path.c_str(), n, box[0], box[1], box[2], sys.dt(), sys.config().skin_m > 0 ? sys.config().skin_m : 0.2 * 2.0 * sys.radii()[0],
+              sys.config().restitution, dem::integrator_name(sys.config().integrator));
+  return 0;
+}
+
+int peer_riser(double eps, std::uint64_t seed, double theta, std::int64_t steps, int threads) {
+  auto sys = riser_box_system(eps, seed, theta, threads);
+  const int n = sys.size();
+  sys.run(200);  // first list build and the contacts of the random placement out of the timing
+  sys.reset_timers();
+  const auto t0 = std::chrono::steady_clock::now();
+  sys.run(steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& c = sys.cost();
+  std::printf("cohbench riser box: N %d steps %lld threads %d wall %.3f s particle_steps_per_s %.4g "
+              "(neighbours %.2f s, pairs %.2f s, integration %.2f s, list builds %lld) theta_end_m2_s2 %.4g\n",
+              n, static_cast<long long>(steps), threads, wall, static_cast<double>(steps) * n / wall, c.neighbours_s,
+              c.forces_s, c.integration_s, static_cast<long long>(c.list_builds),
+              2.0 * sys.peculiar_kinetic_energy() / (3.0 * n * sys.masses()[0]));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  auto arg_d = [&](const char* name, double def) {
+    for (int j = 1; j + 1 < argc; ++j)
+      if (std::strcmp(argv[j], name) == 0) return std::atof(argv[j + 1]);
+    return def;
+  };
+  for (int k = 1; k + 1 < argc; ++k) {
+    const double eps = arg_d("--eps", 0.0075), theta = arg_d("--theta", 1e-3);
+    const auto seed = static_cast<std::uint64_t>(arg_d("--seed", 1));
+    if (std::strcmp(argv[k], "--write-lammps-riser") == 0) return write_lammps_riser(argv[k + 1], eps, seed, theta);
+    if (std::strcmp(argv[k], "--peer-riser") == 0)
+      return peer_riser(eps, seed, theta, std::atoll(argv[k + 1]), static_cast<int>(arg_d("--threads", 1)));
+  }
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--write-lammps-data") == 0 && k + 1 < argc) {
       std::string path = argv[k + 1];
