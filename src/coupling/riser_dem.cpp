@@ -90,8 +90,10 @@ struct RiserDem::Impl {
   std::vector<double> ux, uy, uz;       // undisturbed gas velocity [m/s]
   std::vector<double> beta;             // drag coefficient [kg/s]
   std::vector<double> cx, cy, cz;       // gravity + pressure force [N]
-  std::vector<double> dragx, dragy, dragz;  // drag of the last force evaluation [N]
   std::vector<double> jx, jy, jz;       // drag impulse of the interval [N s]
+  // the hook adds F_drag dt to j while this is set: from the interval's first force evaluation
+  // (refresh_forces) to the one before its last step's, i.e. exactly the drags its kicks apply
+  bool accumulate = false;
   // carried between intervals (checkpointed)
   std::vector<double> fpx, fpy, fpz;    // mean drag of the previous interval [N]
   double dt_prev = 0;                   // length of the previous gas step [s]
@@ -109,7 +111,7 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
   impl_ = std::make_shared<Impl>(gas_.grid(), spec_.filter_width_m);
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
-  for (auto* v : {&m.ux, &m.uy, &m.uz, &m.beta, &m.cx, &m.cy, &m.cz, &m.dragx, &m.dragy, &m.dragz, &m.jx, &m.jy, &m.jz,
+  for (auto* v : {&m.ux, &m.uy, &m.uz, &m.beta, &m.cx, &m.cy, &m.cz, &m.jx, &m.jy, &m.jz,
                   &m.fpx, &m.fpy, &m.fpz})
     v->assign(n, 0.0);
   m.vp = kPi / 6.0 * std::pow(spec_.diameter_m, 3);
@@ -146,17 +148,35 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
     const double* vx = s.vx().data();
     const double* vy = s.vy().data();
     const double* vz = s.vz().data();
-    for (int i = 0; i < n; ++i) {
-      const double b = mp->beta[static_cast<std::size_t>(i)];
-      const double dx = b * (mp->ux[static_cast<std::size_t>(i)] - vx[i]);
-      const double dy = b * (mp->uy[static_cast<std::size_t>(i)] - vy[i]);
-      const double dz = b * (mp->uz[static_cast<std::size_t>(i)] - vz[i]);
-      mp->dragx[static_cast<std::size_t>(i)] = dx;
-      mp->dragy[static_cast<std::size_t>(i)] = dy;
-      mp->dragz[static_cast<std::size_t>(i)] = dz;
-      fx[i] += dx + mp->cx[static_cast<std::size_t>(i)];
-      fy[i] += dy + mp->cy[static_cast<std::size_t>(i)];
-      fz[i] += dz + mp->cz[static_cast<std::size_t>(i)];
+    const double* beta = mp->beta.data();
+    const double* ux = mp->ux.data();
+    const double* uy = mp->uy.data();
+    const double* uz = mp->uz.data();
+    const double* cx = mp->cx.data();
+    const double* cy = mp->cy.data();
+    const double* cz = mp->cz.data();
+    if (mp->accumulate) {  // the drag this evaluation hands to the next kick, into the interval's impulse
+      const double dt = s.dt();
+      double* jx = mp->jx.data();
+      double* jy = mp->jy.data();
+      double* jz = mp->jz.data();
+      for (int i = 0; i < n; ++i) {
+        const double dx = beta[i] * (ux[i] - vx[i]);
+        const double dy = beta[i] * (uy[i] - vy[i]);
+        const double dz = beta[i] * (uz[i] - vz[i]);
+        jx[i] += dx * dt;
+        jy[i] += dy * dt;
+        jz[i] += dz * dt;
+        fx[i] += dx + cx[i];
+        fy[i] += dy + cy[i];
+        fz[i] += dz + cz[i];
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        fx[i] += beta[i] * (ux[i] - vx[i]) + cx[i];
+        fy[i] += beta[i] * (uy[i] - vy[i]) + cy[i];
+        fz[i] += beta[i] * (uz[i] - vz[i]) + cz[i];
+      }
     }
   });
 }
@@ -283,15 +303,16 @@ void RiserDem::advance() {
       m.jz[i] = m.beta[i] * m.uz[i] * dt_c;
     }
   } else {
+    // Kick s (s = 0..k-1) applies the drag of the evaluation before it: refresh_forces() for
+    // s = 0, the force evaluation of step s - 1 after. Those k drags are the interval's impulse;
+    // the evaluation at the end of step k - 1 belongs to the next interval.
+    m.accumulate = true;
     sys_->refresh_forces();  // the first kick of the interval uses this interval's coupling
     for (int s = 0; s < k; ++s) {
-      for (std::size_t i = 0; i < n; ++i) {  // the drag the next kick applies
-        m.jx[i] += m.dragx[i] * dt;
-        m.jy[i] += m.dragy[i] * dt;
-        m.jz[i] += m.dragz[i] * dt;
-      }
+      if (s == k - 1) m.accumulate = false;
       sys_->step();
     }
+    m.accumulate = false;
   }
   m.k_last = k;
   finish(dt_c);
