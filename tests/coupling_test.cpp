@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -319,4 +320,131 @@ TEST(RiserDem, SampleStructureAndFluxesHaveTheirKnownValues) {
   EXPECT_EQ(s.flux_above, 0.0);
   EXPECT_NEAR(s.flux_all, j_all, 1e-14 * std::abs(j_all));
   EXPECT_NEAR(s.flux[0], j_all, 1e-14 * std::abs(j_all));
+}
+
+// ---- the riser's collision observer (riser_collisions.h) -----------------------------------
+
+namespace {
+scene::Scene small_riser(bool cohesion) {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  sc.set("riser.width", 8 * 128e-6);
+  sc.set("riser.height", 16 * 128e-6);
+  sc.set("cohesion.enabled", cohesion);
+  sc.set("riser.collision_tracking", true);
+  sc.set("riser.averaging_start", 0.0);
+  return sc;
+}
+}  // namespace
+
+// The definition is decided once: the riser's defaults are the shear DEM's.
+TEST(RiserCollisions, DefaultsAreTheShearDefinitions) {
+  const scene::Scene r = scene::Scene::embedded(scene::kRiserScene);
+  const scene::Scene s = scene::Scene::embedded(scene::kShearScene);
+  EXPECT_EQ(r.real("riser.collision_sample_contact_times"), s.real("shear.sample_contact_times"));
+  EXPECT_EQ(r.real("riser.collision_settle_contact_times"), s.real("shear.settle_contact_times"));
+  EXPECT_EQ(r.real("riser.collision_decide_contact_times"), s.real("shear.decide_contact_times"));
+  EXPECT_EQ(r.real("riser.collision_max_contact_times"), s.real("shear.max_collision_contact_times"));
+  EXPECT_FALSE(r.boolean("riser.collision_tracking"));
+  const auto spec = riser_dem_spec(r, 0);
+  EXPECT_LE(spec.collisions.sample_interval_s, 0.1 * spec.collisions.contact_time_s * (1 + 1e-12));
+  EXPECT_GT(spec.collisions.sample_interval_s, 0.05 * spec.collisions.contact_time_s);
+  scene::Scene bad = r;
+  bad.set("riser.collision_decide_contact_times", 20.0);
+  EXPECT_THROW(bad.validate(), InvalidParameter);
+}
+
+// A head-on non-cohesive collision across the periodic x faces at a known relative speed: one
+// (1,1) collision, a rebound, its normal impact speed within 1 % of the approach speed.
+TEST(RiserCollisions, HeadOnCollisionAcrossThePeriodicFaceHasItsImpactSpeed) {
+  scene::Scene sc = small_riser(false);
+  const auto spec = riser_dem_spec(sc, 2);
+  const double d = spec.diameter_m, v = 0.1, gap = 0.5e-6;
+  std::vector<dem::Particle> ps(2);
+  for (int k = 0; k < 2; ++k) {
+    ps[k].radius_m = 0.5 * d;
+    ps[k].mass_kg = spec.density_kg_m3 * std::numbers::pi / 6 * std::pow(d, 3);
+    const double x = k == 0 ? 0.5 * (d + gap) : spec.box_m[0] - 0.5 * (d + gap);
+    ps[k].position_m = {x, 0.5 * spec.box_m[1], 0.5 * spec.box_m[2]};
+    ps[k].velocity_m_s = {k == 0 ? -0.5 * v : 0.5 * v, 0.0, 0.0};
+  }
+  RiserDem r(spec, ps);
+  RiserCollisions c(spec.collisions, 2);
+  c.observe(r.system());
+  r.set_step_observer([&c](const dem::DemSystem& s) { c.observe(s); }, spec.collisions.sample_steps);
+  while (r.time() < 40 * spec.collisions.events.settle_time_s) r.advance();
+  const Json j = c.summary();
+  ASSERT_EQ(j.at("pairs").size(), 1u);
+  const Json& p = j.at("pairs").at(0);
+  EXPECT_EQ(p.at("i").get<int>(), 1);
+  EXPECT_EQ(p.at("j").get<int>(), 1);
+  EXPECT_EQ(p.at("collisions").get<int>(), 1);
+  EXPECT_EQ(p.at("rebounds").get<int>(), 1);
+  EXPECT_EQ(p.at("impacts").get<int>(), 1);
+  EXPECT_NEAR(p.at("impact_speed_mean_m_s").get<double>(), v, 0.01 * v);
+  const auto& h = c.impact_histogram_11();
+  EXPECT_EQ(std::accumulate(h.begin(), h.end(), std::uint64_t{0}), 1u);
+  EXPECT_EQ(j.at("run").at("contact_onsets_engine").get<int>(), 1);
+}
+
+// A non-cohesive gas of singlets: bonds are contacts, so every contact onset the engine counts
+// is a bond onset the tracker sees (between bodies or within one), nothing agglomerates or
+// breaks, and the observer leaves the state bit for bit as it was.
+TEST(RiserCollisions, NonCohesiveRiserCountsEveryContactOnsetAndOnlyRebounds) {
+  scene::Scene sc = small_riser(false);
+  sc.set("riser.solids_fraction", 0.05);
+  const auto spec = riser_dem_spec(sc, 0);
+  dem::InitialState init;
+  init.particles = spec.particles;
+  init.random_velocity_m_s = 0.05;
+  RiserDem r(spec, dem::random_particles(spec.dem, init, 11));
+  RiserDem plain(spec, dem::random_particles(spec.dem, init, 11));
+  RiserCollisions c(spec.collisions, static_cast<std::size_t>(spec.particles));
+  c.observe(r.system());
+  r.set_step_observer([&c](const dem::DemSystem& s) { c.observe(s); }, spec.collisions.sample_steps);
+  while (r.time() < 1e-3) r.advance(), plain.advance();
+  EXPECT_EQ(r.system().vx(), plain.system().vx());
+  EXPECT_EQ(r.gas().velocity(1), plain.gas().velocity(1));
+  const Json j = c.summary();
+  const Json& run = j.at("run");
+  EXPECT_GT(run.at("collisions_started").get<int>(), 50);
+  EXPECT_EQ(run.at("bond_onsets_between_bodies").get<int>() + run.at("bond_onsets_within_bodies").get<int>(),
+            run.at("contact_onsets_engine").get<int>());
+  EXPECT_EQ(run.at("collisions_started").get<std::uint64_t>(),
+            run.at("collisions_decided").get<std::uint64_t>() + j.at("pending_at_end").get<std::uint64_t>());
+  std::uint64_t rebounds = 0, total = 0;
+  for (const auto& p : j.at("pairs")) {
+    EXPECT_EQ(p.at("agglomerations").get<int>(), 0);
+    rebounds += p.at("rebounds").get<std::uint64_t>();
+    total += p.at("collisions").get<std::uint64_t>();
+  }
+  EXPECT_EQ(rebounds, total);
+  EXPECT_EQ(j.at("daughters").at("breakages").get<int>(), 0);
+}
+
+// Checkpoint and resume of a tracked run: the collision summary is the same bit for bit.
+TEST(RiserCollisions, ResumedRunGivesTheSameCollisionStatistics) {
+  namespace fs = std::filesystem;
+  scene::Scene sc = small_riser(true);
+  sc.set("riser.solids_fraction", 0.05);  // from rest: about 10 collisions by 12 ms
+  sc.set("riser.duration", 12e-3);
+  sc.set("riser.averaging_start", 3e-3);
+  sc.set("riser.output_interval", 1e-3);
+  sc.set("riser.checkpoint_interval", 3e-3);
+  sc.validate();
+  const fs::path a = fs::temp_directory_path() / "cohbench_riser_coll_a", b = fs::temp_directory_path() / "cohbench_riser_coll_b";
+  fs::remove_all(a), fs::remove_all(b);
+  RiserDemOptions o;
+  o.out_dir = a;
+  const auto whole = run_riser_dem(sc, o);
+  o.out_dir = b;
+  o.stop_after_s = 6e-3;
+  EXPECT_FALSE(run_riser_dem(sc, o).finished);
+  o.stop_after_s = -1;
+  const auto resumed = resume_riser_dem(b, o);
+  ASSERT_TRUE(whole.summary.contains("collisions"));
+  Json x = whole.summary.at("collisions"), y = resumed.summary.at("collisions");
+  x.erase("observer_wall_s"), y.erase("observer_wall_s");
+  EXPECT_EQ(x, y);
+  EXPECT_GT(x.at("run").at("collisions_started").get<int>(), 0);
+  fs::remove_all(a), fs::remove_all(b);
 }

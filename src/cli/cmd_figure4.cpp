@@ -32,7 +32,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   CommonFlags f;
   OptionParser p(
       "cohbench figure4 --out DIR [--quick|--full] [--inputs TABLE] [--replicates K] [--jobs N] [--eps-s X ...] "
-      "[--input-samples B] [--no-plots] [--json]",
+      "[--input-samples B] [--collisions] [--no-plots] [--json]",
       "Runs (or reuses, or resumes) the DEM riser (`riser-dem`) at each eps_s of riser.solids_fraction_sweep,\n"
       "one run per core, and the continuum riser (`riser-continuum`) at the same eps_s with TABLE (default:\n"
       "reference-data/full-ensemble-continuum-inputs.csv, the shipped DEM ensemble). Depths:\n"
@@ -45,7 +45,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
       "error J_continuum/J_DEM - 1, the ratio continuum/DEM of each phi_i and J_i with the DEM's 95 %\n"
       "interval, and the fraction of DEM particles in agglomerates above S (the continuum has none).",
       f, kOptAll);
-  bool full = false, no_plots = false;
+  bool full = false, no_plots = false, collisions = false;
   std::string inputs;
   int replicates = 1, jobs = 0, samples = 200;
   std::vector<double> eps;
@@ -56,7 +56,10 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
       "eps-s", po::value<std::vector<double>>(&eps)->multitoken()->value_name("X ..."),
       "these eps_s instead of riser.solids_fraction_sweep")(
       "input-samples", po::value<int>(&samples)->value_name("B"),
-      "samples of the inputs' 95 % intervals pushed through the continuum (default 200; 0: none)")("no-plots", po::bool_switch(&no_plots), "skip figure4.gp and the PNGs");
+      "samples of the inputs' 95 % intervals pushed through the continuum (default 200; 0: none)")("no-plots", po::bool_switch(&no_plots), "skip figure4.gp and the PNGs")(
+      "collisions", po::bool_switch(&collisions),
+      "track the DEM runs' collisions (riser.collision_tracking) and write figure4_collisions.csv: their "
+      "outcomes, impact speeds and rates against Eqs. 17-19 and 26");
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (f.out.empty()) throw UsageError("figure4 needs --out DIR");
@@ -80,6 +83,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   o.seed = f.seed;
   o.plots = !no_plots;
   o.input_samples = samples;
+  o.collisions = collisions;
   TtyProgress progress(progress_wanted(f));
   const figure4::Result r = figure4::run(sc, o, user, progress.enabled() ? &progress : nullptr);
   progress.finish();

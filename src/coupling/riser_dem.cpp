@@ -76,6 +76,27 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
   p.dem.integrator = dem::Integrator::SemiImplicitEuler;
   dem::apply_particle_physics(p.dem, s);
   dem::validate(p.dem);
+  // the collision observer (riser_collisions.h): K dt <= riser.collision_sample_contact_times t_c
+  p.collision_tracking = s.boolean("riser.collision_tracking");
+  {
+    auto& c = p.collisions;
+    const double mass = p.density_kg_m3 * vp;
+    c.contact_time_s = dem::hertz_contact_time(0.5 * p.diameter_m, mass, p.dem.youngs_modulus_pa, p.dem.poisson_ratio,
+                                               s.real("dem.reference_impact_speed"));
+    const double dt = p.dem.dt_s;
+    c.sample_steps = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::floor(s.real("riser.collision_sample_contact_times") * c.contact_time_s / dt)));
+    c.sample_interval_s = static_cast<double>(c.sample_steps) * dt;
+    if (p.collision_tracking && c.sample_interval_s > 0.1 * c.contact_time_s * (1 + 1e-12))
+      throw InvalidParameter("riser.collision_sample_contact_times: dt = " + format_number(dt) + " s exceeds t_c/10 = " +
+                             format_number(0.1 * c.contact_time_s) + " s, so the collision observer cannot sample every t_c/10");
+    c.events.settle_time_s = s.real("riser.collision_settle_contact_times") * c.contact_time_s;
+    c.events.decide_time_s = s.real("riser.collision_decide_contact_times") * c.contact_time_s;
+    c.events.max_duration_s = s.real("riser.collision_max_contact_times") * c.contact_time_s;
+    c.sizes = p.sizes;
+    c.window_start_s = p.averaging_start_s;
+    c.box_volume_m3 = vol;
+  }
   return p;
 }
 
@@ -274,6 +295,12 @@ void RiserDem::gather() {
   coupling_s_ += seconds_since(t0);
 }
 
+void RiserDem::set_step_observer(StepObserver f, std::int64_t every) {
+  require_in_range("step observer interval", static_cast<double>(every), Range::at_least(1.0), "steps");
+  observer_ = std::move(f);
+  observe_every_ = every;
+}
+
 void RiserDem::advance() {
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
@@ -311,6 +338,7 @@ void RiserDem::advance() {
     for (int s = 0; s < k; ++s) {
       if (s == k - 1) m.accumulate = false;
       sys_->step();
+      if (observer_ && sys_->steps() % observe_every_ == 0) observer_(*sys_);
     }
     m.accumulate = false;
   }

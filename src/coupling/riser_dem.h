@@ -44,12 +44,14 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "core/json.h"
 #include "core/progress.h"
 #include "core/rng.h"
+#include "coupling/riser_collisions.h"
 #include "dem/system.h"
 #include "gas/gas_solver.h"
 #include "scene/scene.h"
@@ -81,6 +83,8 @@ struct RiserDemSpec {
   gas::GridSpec grid;
   gas::GasParams gas;
   dem::DemConfig dem;
+  bool collision_tracking = false;    ///< riser.collision_tracking (observers only)
+  RiserCollisionSpec collisions;      ///< its sampling and definition (filled whether on or not)
 };
 
 /// The spec of the scene (riser scene keys); particles > 0 overrides the eps_s-derived count.
@@ -124,6 +128,10 @@ class RiserDem {
   /// A uniform gas velocity [m/s] (initial condition; e.g. the one that makes the mixture
   /// momentum zero when the particles start moving).
   void set_uniform_gas_velocity(const std::array<double, 3>& u_m_s);
+  /// An observer called after every DEM step whose count is a multiple of `every` (>= 1). It
+  /// reads the system and must not change it (the collision observer, riser_collisions.h).
+  using StepObserver = std::function<void(const dem::DemSystem&)>;
+  void set_step_observer(StepObserver f, std::int64_t every);
   /// One coupling interval (K DEM steps + one gas step). Throws NumericalFailure.
   void advance();
   double time() const { return gas_.time(); }  ///< the gas clock [s] (frozen particles do not step)
@@ -163,6 +171,8 @@ class RiserDem {
   double gas_s_ = 0, coupling_s_ = 0;
   std::int64_t cg_total_ = 0;
   int cg_max_ = 0;
+  StepObserver observer_;
+  std::int64_t observe_every_ = 1;
 };
 
 struct RiserDemOptions {

@@ -4,6 +4,7 @@
 //   stats.json      cohbench-riser-dem-stats/1: the summary plus the spec and cost split
 //   summary.json    what --json prints (keys of issue 13, docs/theory-riser-dem.md)
 //   checkpoint.json every riser.checkpoint_interval and at the end
+//   (riser.collision_tracking: summary key "collisions", riser_collisions.h)
 //   snapshots/      particles_NNNNNN.vtk and gas_NNNNNN.vtk (legacy VTK) when asked, indexed with
 //                   their simulated times by particles.vtk.series and gas.vtk.series (ParaView)
 #include <algorithm>
@@ -185,6 +186,11 @@ class RiserRun {
     init.random_velocity_m_s = 0.0;  // particles at rest (Sec. 2.2.1)
     auto particles = dem::random_particles(spec_.dem, init, seed);
     riser_ = std::make_unique<RiserDem>(spec_, std::move(particles));
+    if (spec_.collision_tracking) {
+      collisions_ = std::make_unique<RiserCollisions>(spec_.collisions, static_cast<std::size_t>(spec_.particles));
+      RiserCollisions* c = collisions_.get();
+      riser_->set_step_observer([c](const dem::DemSystem& sys) { c->observe(sys); }, spec_.collisions.sample_steps);
+    }
     if (checkpoint != nullptr) {
       riser_->restore(checkpoint->at("riser"));
       for (const auto& r : checkpoint->at("rows")) series_.rows.push_back(sample_from_json(r));
@@ -199,8 +205,10 @@ class RiserRun {
       run_commits_ = checkpoint->at("run_commits").get<std::vector<std::string>>();
       wall_before_ = checkpoint->at("wall_s").get<double>();
       opt_.snapshot_interval_s = checkpoint->at("snapshot_interval").get<double>();
+      if (collisions_) collisions_->restore(checkpoint->at("collisions"));
     } else {
       series_.rows.push_back(riser_->sample());
+      if (collisions_) collisions_->observe(riser_->system());  // step 0: the initial partition
       next_output_ = spec_.output_interval_s;
       next_checkpoint_ = spec_.checkpoint_interval_s;
       next_snapshot_ = 0.0;
@@ -324,6 +332,7 @@ class RiserRun {
     for (const auto& r : series_.rows) rows.push_back(sample_json(r));
     j["rows"] = rows;
     j["riser"] = riser_->state();
+    if (collisions_) j["collisions"] = collisions_->state();
     write_file_atomic(opt_.out_dir / dem::kCheckpointFile, j.dump() + "\n");
   }
 
@@ -448,6 +457,11 @@ class RiserRun {
                    {"external_force_hook", c.external_s},
                    {"gas", riser_->gas_seconds()},
                    {"coupling_transfer", riser_->coupling_seconds()}};
+    s["collision_tracking"] = spec_.collision_tracking;
+    if (collisions_) {
+      s["cost_s"]["collision_observer"] = collisions_->seconds();
+      s["collisions"] = collisions_->summary();
+    }
     s["finished"] = true;
     RiserDemResult r;
     r.summary = s;
@@ -467,6 +481,7 @@ class RiserRun {
   RiserDemOptions opt_;
   RiserDemSpec spec_;
   std::unique_ptr<RiserDem> riser_;
+  std::unique_ptr<RiserCollisions> collisions_;  // riser.collision_tracking
   Series series_;
   double next_output_ = 0, next_checkpoint_ = 0, next_snapshot_ = 0;
   int snapshot_index_ = 0;

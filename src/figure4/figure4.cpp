@@ -15,14 +15,19 @@
 #include <random>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "continuum/inputs_table.h"
 #include "continuum/riser_solver.h"
 #include "core/atomic_file.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/validate.h"
 #include "coupling/riser_dem.h"
 #include "dem/checkpoint.h"
+#include "extraction/continuum_inputs.h"
+#include "kinetic/collision_frequency.h"
+#include "kinetic/radial_distribution.h"
 #include "kinetic/success_factors.h"
 
 namespace cohbench::figure4 {
@@ -90,6 +95,123 @@ Estimate point_estimate(const std::vector<double>& means, const std::vector<doub
 
 double num_or_nan(const Json& j) { return j.is_number() ? j.get<double>() : kNaN; }
 
+/// Adds one replicate's `collisions` summary (riser_collisions.h) to c. first: the first replicate
+/// (present starts true there; a replicate without it makes the whole point absent).
+void add_collisions(DemCollisions& c, const Json& s, bool first, int sizes) {
+  if (first) {
+    c = DemCollisions{};
+    c.present = s.contains("collisions");
+    c.fragment_counts.assign(static_cast<std::size_t>(sizes), 0.0);
+  }
+  if (!c.present) return;
+  if (!s.contains("collisions")) {
+    c = DemCollisions{};
+    return;
+  }
+  const Json& j = s.at("collisions");
+  for (const auto& p : j.at("pairs")) {
+    const int i = p.at("i").get<int>(), k = p.at("j").get<int>();
+    auto it = std::find_if(c.pairs.begin(), c.pairs.end(), [&](const DemPairCollisions& q) { return q.i == i && q.j == k; });
+    if (it == c.pairs.end()) {
+      c.pairs.push_back(DemPairCollisions{});
+      it = c.pairs.end() - 1;
+      it->i = i, it->j = k;
+    }
+    it->collisions += p.at("collisions").get<double>();
+    it->agglomerations += p.at("agglomerations").get<double>();
+    it->breakages += p.at("breakages").get<double>();
+    it->rebounds += p.at("rebounds").get<double>();
+    const double n = p.at("impacts").get<double>();
+    it->impacts += n;
+    if (n > 0) it->impact_mean_m_s += n * p.at("impact_speed_mean_m_s").get<double>();  // a sum until dem_point ends
+    it->rate_per_m3_s += p.at("rate_per_m3_s").get<double>();
+  }
+  std::sort(c.pairs.begin(), c.pairs.end(), [](const auto& a, const auto& b) { return std::pair(a.i, a.j) < std::pair(b.i, b.j); });
+  const Json& h = j.at("impact_speed_11");
+  c.impact_bin_m_s = h.at("bin_m_s").get<double>();
+  const auto counts = h.at("counts").get<std::vector<double>>();
+  if (c.impact_11_counts.empty()) c.impact_11_counts.assign(counts.size(), 0.0);
+  for (std::size_t b = 0; b < counts.size() && b < c.impact_11_counts.size(); ++b) c.impact_11_counts[b] += counts[b];
+  c.impact_11_above += h.at("above_range").get<double>();
+  const Json& dg = j.at("daughters");
+  c.breakages += dg.at("breakages").get<double>();
+  c.singlet_only_breakages += dg.at("singlet_only").get<double>();
+  c.exchange_breakages += dg.value("exchanges", 0.0);
+  const auto fr = dg.at("fragment_size_counts").get<std::vector<double>>();
+  for (std::size_t k = 0; k < fr.size() && k < c.fragment_counts.size(); ++k) c.fragment_counts[k] += fr[k];
+  c.fragments_above_S += dg.at("fragments_above_S").get<double>();
+  c.collisions_above_S += j.at("collisions_above_S").get<double>();
+  c.restructurings += j.at("restructurings").get<double>();
+  c.observer_wall_s += j.at("observer_wall_s").get<double>();
+}
+
+/// Eqs. (17)-(19), (26) at the DEM's own state against its own collisions (CollisionCheck).
+std::vector<CollisionCheck> collision_checks(const DemPoint& d, const ContinuumPoint& cont,
+                                             const continuum::ContinuumInputs& in, double d1_m, double eps_s) {
+  std::vector<CollisionCheck> out;
+  if (!d.collisions.present) return out;
+  const int S = static_cast<int>(d.phi.size());
+  std::vector<double> dk, eps_k;
+  for (int k = 0; k < S; ++k) {
+    dk.push_back(d1_m * std::cbrt(k + 1.0));  // d_i = d_1 i^(1/3), as the continuum
+    eps_k.push_back(std::max(0.0, d.phi[static_cast<std::size_t>(k)].value) * eps_s);
+  }
+  const auto g0 = kinetic::lebowitz_g0_matrix(dk, eps_k);  // App. B
+  const double vp1 = constants::kPi / 6.0 * d1_m * d1_m * d1_m;
+  auto n_of = [&](int k) { return eps_k[static_cast<std::size_t>(k - 1)] / (k * vp1); };  // [1/m^3]
+  auto dof = [](int k) { return static_cast<double>(kinetic::dof_for_size(k)); };
+  auto sigma2 = [&](double ti, int i, double tj, int j) {
+    return ti > 0 && tj > 0 && std::isfinite(ti) && std::isfinite(tj) ? kinetic::relative_velocity_variance(ti, dof(i), tj, dof(j))
+                                                                        : kNaN;
+  };
+  for (const auto& p : d.collisions.pairs) {
+    if (p.j > S || p.collisions <= 0) continue;
+    CollisionCheck c;
+    c.i = p.i, c.j = p.j;
+    c.collisions = p.collisions;
+    c.psi_a = p.agglomerations / p.collisions;
+    c.psi_b = p.breakages / p.collisions;
+    std::tie(c.psi_a_lo, c.psi_a_hi) = extraction::clopper_pearson(p.agglomerations, p.collisions, 0.95);
+    std::tie(c.psi_b_lo, c.psi_b_hi) = extraction::clopper_pearson(p.breakages, p.collisions, 0.95);
+    const std::size_t a = static_cast<std::size_t>(p.i - 1), b = static_cast<std::size_t>(p.j - 1);
+    const double va = in.v_a_crit(p.i - 1, p.j - 1), vb = in.v_b_crit(p.i - 1, p.j - 1), dij = in.d_coll(p.i - 1, p.j - 1);
+    const double s_dem = sigma2(d.theta[a], p.i, d.theta[b], p.j);
+    const double s_cont = sigma2(cont.theta[a], p.i, cont.theta[b], p.j);
+    const bool one_one = p.i == 1 && p.j == 1;
+    const double s_loc = one_one && d.theta_local > 0 && std::isfinite(d.theta_local) ? 2.0 * d.theta_local : kNaN;
+    auto psa = [va](double s2) { return std::isfinite(s2) && std::isfinite(va) ? kinetic::psi_agglomeration(va, s2) : kNaN; };
+    auto psb = [vb](double s2) {
+      return std::isfinite(s2) && !std::isnan(vb) ? (std::isinf(vb) ? 0.0 : kinetic::psi_breakage(vb, s2)) : kNaN;
+    };
+    c.psi_a_eq18_dem = psa(s_dem), c.psi_a_eq18_continuum = psa(s_cont), c.psi_a_eq18_dem_local = psa(s_loc);
+    c.psi_b_eq19_dem = psb(s_dem), c.psi_b_eq19_continuum = psb(s_cont);
+    c.psi_a_dem_impacts = kNaN;
+    if (one_one && std::isfinite(va)) {
+      const auto& h = d.collisions.impact_11_counts;
+      const double w = d.collisions.impact_bin_m_s;
+      double below = 0, total = d.collisions.impact_11_above;
+      for (std::size_t q = 0; q < h.size(); ++q) {
+        total += h[q];
+        const double lo = q * w, hi = (q + 1) * w;
+        below += h[q] * std::clamp((va - lo) / (hi - lo), 0.0, 1.0);  // linear within a bin
+      }
+      c.psi_a_dem_impacts = total > 0 ? below / total : kNaN;
+    }
+    c.impact_mean_m_s = p.impact_mean_m_s;
+    auto mean26 = [](double s2) { return std::isfinite(s2) ? std::sqrt(s2 * constants::kPi / 2.0) : kNaN; };  // Eq. (26)
+    c.impact_mean_eq26_dem = mean26(s_dem), c.impact_mean_eq26_dem_local = mean26(s_loc);
+    c.rate_per_m3_s = p.rate_per_m3_s;
+    auto rate17 = [&](double s2) {  // Eq. (17), distinct events (docs/conventions.md)
+      return std::isfinite(s2) && std::isfinite(dij)
+                 ? kinetic::collision_frequency(n_of(p.i), n_of(p.j), dij, g0[a][b], s2, p.i == p.j)
+                 : kNaN;
+    };
+    c.rate_eq17_dem = rate17(s_dem), c.rate_eq17_dem_local = rate17(s_loc);
+    out.push_back(c);
+  }
+  return out;
+}
+
 /// The DEM point of one eps_s from its finished runs.
 /// rho_eps: rho_s eps_s of the runs (the spec's eps_s after rounding N, as their J uses) [kg/m^3].
 DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, int sizes, int blocks, double target,
@@ -133,6 +255,7 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
     disp += opt("dispersion_index"), axial += opt("axial_rms_over_poisson");
     thg += opt("theta_global_m2_s2"), thl += opt("theta_local_m2_s2");
     d.run_dirs.push_back(dir.string());
+    add_collisions(d.collisions, s, dir == dirs.front(), sizes);
     // bookkeeping over the window's samples (the checkpoint holds every sample)
     const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
     for (const auto& c : cp.at("run_commits"))
@@ -172,6 +295,10 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   d.fraction_above_S = point_estimate(above, above_se, blocks);
   const double R = static_cast<double>(dirs.size());
   d.dispersion_index = disp / R, d.axial_rms_over_poisson = axial / R, d.theta_global = thg / R, d.theta_local = thl / R;
+  for (auto& p : d.collisions.pairs) {
+    p.impact_mean_m_s = p.impacts > 0 ? p.impact_mean_m_s / p.impacts : kNaN;  // summed v_n -> mean
+    p.rate_per_m3_s /= R;
+  }
   return d;
 }
 
@@ -446,7 +573,11 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   require(!opt.out_dir.empty(), "--out", "(empty)", "must name the output folder");
   require_in_range("--replicates", opt.replicates, Range::closed(1, 1000));
   require_in_range("--jobs", opt.jobs, Range::closed(0, 4096));
-  const scene::Scene depth = depth_scene(riser_scene, opt.depth, user_keys);
+  scene::Scene depth = depth_scene(riser_scene, opt.depth, user_keys);
+  if (opt.collisions) {
+    depth.set("riser.collision_tracking", true, "figure4 --collisions");
+    depth.validate();
+  }
   const std::vector<double> eps = opt.eps_values.empty() ? depth.reals("riser.solids_fraction_sweep") : opt.eps_values;
   for (std::size_t q = 0; q < eps.size(); ++q) {
     require_in_range("--eps-s", eps[q], Range::open(0.0, 0.64));
@@ -529,6 +660,10 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     pt.psi_a11_continuum = psi(pt.continuum.theta[0]);
     pt.psi_a11_dem_global = psi(pt.dem.theta_global);
     pt.psi_a11_dem_local = psi(pt.dem.theta_local);
+    pt.dem.box_volume_m3 = spec.box_m[0] * spec.box_m[1] * spec.box_m[2];
+    pt.collision_checks = collision_checks(pt.dem, pt.continuum, in, spec.diameter_m, spec.solids_fraction);
+    const auto& dc = pt.dem.collisions;
+    pt.singlet_only_breakage_fraction = dc.present && dc.breakages > 0 ? dc.singlet_only_breakages / dc.breakages : kNaN;
     res.points[q] = std::move(pt);
   }
   if (opt.explain) explain(res, riser_scene, in, inputs, eps, opt, params.sizes, cont);
@@ -552,7 +687,8 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   // Outputs (atomic writes).
   const std::string gen = std::string("cohbench figure4") +
                           (opt.depth == Depth::Default ? std::string() : std::string(" --") + to_string(opt.depth)) +
-                          " --out " + opt.out_dir.string() + " --inputs " + inputs.string();
+                          (opt.collisions ? " --collisions" : "") + " --out " + opt.out_dir.string() + " --inputs " +
+                          inputs.string();
   for (auto [name, t] : {std::pair<const char*, Table>{"figure4_dem.csv", dem_table(res)},
                          std::pair<const char*, Table>{"figure4_continuum.csv", continuum_table(res)},
                          std::pair<const char*, Table>{"figure4_errors.csv", errors_table(res)}}) {
@@ -568,6 +704,11 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
       b.stamp_provenance(gen);
       b.write(opt.out_dir / "figure4_inputs_band.csv");
     }
+  }
+  if (std::any_of(res.points.begin(), res.points.end(), [](const Point& p) { return p.dem.collisions.present; })) {
+    Table c = collisions_table(res);
+    c.stamp_provenance(gen);
+    c.write(opt.out_dir / "figure4_collisions.csv");
   }
   write_file_atomic(opt.out_dir / "figure4.json", to_json(res).dump(2) + "\n");
   if (opt.plots) write_file_atomic(opt.out_dir / "figure4.gp", gnuplot_script(res.sizes));  // the CLI draws it
@@ -756,6 +897,35 @@ Table inputs_band_table(const Result& r) {
   return t;
 }
 
+Table collisions_table(const Result& r) {
+  Table t;
+  for (const char* c : {"eps_s", "i", "j", "collisions"}) t.add_column(c, "-");
+  for (const char* c : {"psi_a", "psi_a_lo", "psi_a_hi", "psi_a_eq18_dem_theta", "psi_a_eq18_continuum_theta",
+                        "psi_a_eq18_dem_theta_local", "psi_a_dem_impacts_below_v_a", "psi_b", "psi_b_lo", "psi_b_hi",
+                        "psi_b_eq19_dem_theta", "psi_b_eq19_continuum_theta"})
+    t.add_column(c, "-", 1e-6, 1e-12);
+  for (const char* c : {"impact_mean_m_s", "impact_mean_eq26_dem_theta_m_s", "impact_mean_eq26_dem_theta_local_m_s"})
+    t.add_column(c, "m/s", 1e-6, 1e-12);
+  for (const char* c : {"rate_per_m3_s", "rate_eq17_dem_theta_per_m3_s", "rate_eq17_dem_theta_local_per_m3_s"})
+    t.add_column(c, "1/(m^3 s)", 1e-6, 1e-12);
+  t.add_column("dem_breakages_singlet_only_fraction", "-", 1e-6, 1e-12);
+  for (const auto& p : r.points)
+    for (const auto& c : p.collision_checks)
+      t.add_row({p.dem.eps_s, static_cast<double>(c.i), static_cast<double>(c.j), c.collisions, c.psi_a, c.psi_a_lo,
+                 c.psi_a_hi, c.psi_a_eq18_dem, c.psi_a_eq18_continuum, c.psi_a_eq18_dem_local, c.psi_a_dem_impacts, c.psi_b,
+                 c.psi_b_lo, c.psi_b_hi, c.psi_b_eq19_dem, c.psi_b_eq19_continuum, c.impact_mean_m_s, c.impact_mean_eq26_dem,
+                 c.impact_mean_eq26_dem_local, c.rate_per_m3_s, c.rate_eq17_dem, c.rate_eq17_dem_local,
+                 p.singlet_only_breakage_fraction});
+  t.set_meta("inputs", r.inputs);
+  t.set_meta("definition",
+             "the riser DEM's own collisions (riser.collision_tracking, src/coupling/riser_collisions.h; the shear DEM's "
+             "definition) started in the averaging window; psi intervals Clopper-Pearson 95 %; Eqs. 17-19, 26 at "
+             "sigma^2_ij = 3 theta_i/dof_i + 3 theta_j/dof_j of the DEM's per-size box theta, of the continuum's theta, "
+             "or (1,1) at 2 theta_local (bins of 4^3 gas cells); rates per unit volume and time, Eq. 17 with the DEM's "
+             "n_i, d_ij of the inputs table and the Lebowitz g0 at the DEM's eps_i");
+  return t;
+}
+
 Json to_json(const Result& r) {
   Json results = Json::array();
   auto ci = [](const Estimate& e) { return Json::array({num_json(e.lo), num_json(e.hi)}); };
@@ -829,6 +999,39 @@ Json to_json(const Result& r) {
                            {"psi_a11", {{"continuum_theta", num_json(p.psi_a11_continuum)},
                                         {"dem_theta_global", num_json(p.psi_a11_dem_global)},
                                         {"dem_theta_local", num_json(p.psi_a11_dem_local)}}}});
+    if (d.collisions.present) {
+      Json checks = Json::array();
+      for (const auto& c : p.collision_checks)
+        checks.push_back({{"i", c.i},
+                          {"j", c.j},
+                          {"collisions", c.collisions},
+                          {"psi_a", num_json(c.psi_a)},
+                          {"psi_a_ci", {num_json(c.psi_a_lo), num_json(c.psi_a_hi)}},
+                          {"psi_a_eq18_dem_theta", num_json(c.psi_a_eq18_dem)},
+                          {"psi_a_eq18_continuum_theta", num_json(c.psi_a_eq18_continuum)},
+                          {"psi_a_eq18_dem_theta_local", num_json(c.psi_a_eq18_dem_local)},
+                          {"psi_a_dem_impacts_below_v_a", num_json(c.psi_a_dem_impacts)},
+                          {"psi_b", num_json(c.psi_b)},
+                          {"psi_b_ci", {num_json(c.psi_b_lo), num_json(c.psi_b_hi)}},
+                          {"psi_b_eq19_dem_theta", num_json(c.psi_b_eq19_dem)},
+                          {"psi_b_eq19_continuum_theta", num_json(c.psi_b_eq19_continuum)},
+                          {"impact_mean_m_s", num_json(c.impact_mean_m_s)},
+                          {"impact_mean_eq26_dem_theta_m_s", num_json(c.impact_mean_eq26_dem)},
+                          {"impact_mean_eq26_dem_theta_local_m_s", num_json(c.impact_mean_eq26_dem_local)},
+                          {"rate_per_m3_s", num_json(c.rate_per_m3_s)},
+                          {"rate_eq17_dem_theta_per_m3_s", num_json(c.rate_eq17_dem)},
+                          {"rate_eq17_dem_theta_local_per_m3_s", num_json(c.rate_eq17_dem_local)}});
+      const auto& dc = d.collisions;
+      results.back()["collisions"] = {{"pairs", checks},
+                                      {"breakages", dc.breakages},
+                                      {"singlet_only_breakage_fraction", num_json(p.singlet_only_breakage_fraction)},
+                                      {"exchange_breakages", dc.exchange_breakages},
+                                      {"fragment_size_counts", dc.fragment_counts},
+                                      {"fragments_above_S", dc.fragments_above_S},
+                                      {"collisions_above_S", dc.collisions_above_S},
+                                      {"restructurings", dc.restructurings},
+                                      {"observer_wall_s", dc.observer_wall_s}};
+    }
   }
   Json j{{"results", results},
          {"max_total_rel_error", r.max_total_rel_error},

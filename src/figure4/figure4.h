@@ -58,6 +58,7 @@ struct Options {
   bool plots = true;                        ///< write figure4.gp (`cohbench figure4` draws it with gnuplot)
   bool explain = true;                      ///< the continuum's open choices and the inputs' band (below)
   int input_samples = 200;                  ///< Monte Carlo samples of the inputs' intervals (0: none)
+  bool collisions = false;                  ///< DEM runs with riser.collision_tracking (riser_collisions.h)
 };
 
 /// One open choice of the continuum (docs/theory-riser.md, "Choices the printed model leaves
@@ -73,6 +74,45 @@ std::vector<Choice> open_choices();
 /// A DEM estimate: value and the two ends of its 95 % interval.
 struct Estimate {
   double value = 0, lo = 0, hi = 0;
+};
+
+/// The riser DEM's own collisions of one size pair i <= j <= S (runs with riser.collision_tracking;
+/// counts summed over replicates, collisions started in the averaging window and decided).
+struct DemPairCollisions {
+  int i = 0, j = 0;
+  double collisions = 0, agglomerations = 0, breakages = 0, rebounds = 0;
+  double impacts = 0;               ///< collisions whose first bond approached (v_n > 0)
+  double impact_mean_m_s = 0;       ///< mean normal impact speed of those [m/s] (NaN: none)
+  double rate_per_m3_s = 0;         ///< decided collisions per unit volume and time, mean over replicates
+};
+struct DemCollisions {
+  bool present = false;             ///< every replicate tracked collisions
+  std::vector<DemPairCollisions> pairs;
+  double impact_bin_m_s = 0;
+  std::vector<double> impact_11_counts;  ///< (1,1) normal impact speeds, bins of impact_bin_m_s from 0
+  double impact_11_above = 0;            ///< beyond the last bin
+  double breakages = 0, singlet_only_breakages = 0, exchange_breakages = 0;  ///< daughters (riser_collisions.h)
+  std::vector<double> fragment_counts;   ///< fragments of size 1..S of those breakages
+  double fragments_above_S = 0, collisions_above_S = 0, restructurings = 0;
+  double observer_wall_s = 0;            ///< summed over replicates
+};
+
+/// Eqs. (17)-(19) and (26) at the DEM riser's own state against the DEM's own collisions, for one
+/// size pair (figure4_collisions.csv; docs/theory-figure4.md "What the continuum assumes").
+struct CollisionCheck {
+  int i = 0, j = 0;
+  double collisions = 0;
+  double psi_a = 0, psi_a_lo = 0, psi_a_hi = 0;   ///< DEM: agglomerations / collisions, Clopper-Pearson 95 %
+  double psi_b = 0, psi_b_lo = 0, psi_b_hi = 0;   ///< DEM: breakages / collisions
+  /// Eq. (18)/(19) with the inputs' v_crit at sigma^2_ij = 3 theta_i/dof_i + 3 theta_j/dof_j of the
+  /// DEM's per-size box theta, of the continuum's theta, and (1,1) only: at 2 theta_local.
+  double psi_a_eq18_dem = 0, psi_a_eq18_continuum = 0, psi_a_eq18_dem_local = 0;
+  double psi_b_eq19_dem = 0, psi_b_eq19_continuum = 0;
+  /// (1,1) only: the fraction of the DEM's own impacts below v_a,crit,11 (Eq. 18's threshold rule
+  /// on the DEM's impact-speed distribution instead of Eq. 26's).
+  double psi_a_dem_impacts = 0;
+  double impact_mean_m_s = 0, impact_mean_eq26_dem = 0, impact_mean_eq26_dem_local = 0;  ///< sigma sqrt(pi/2)
+  double rate_per_m3_s = 0, rate_eq17_dem = 0, rate_eq17_dem_local = 0;  ///< Eq. (17) at the DEM's n_i, theta
 };
 
 struct DemPoint {
@@ -98,6 +138,8 @@ struct DemPoint {
   double dispersion_index = 0;              ///< var/mean of counts on bins of 4^3 gas cells (1: random)
   double axial_rms_over_poisson = 0;        ///< rms of phi(y)/phi - 1 over y-slabs / Poisson (1: flat)
   double theta_global = 0, theta_local = 0; ///< about the box mean / about each bin's mean [m^2/s^2]
+  DemCollisions collisions;                 ///< riser.collision_tracking runs only
+  double box_volume_m3 = 0;
 };
 
 struct ContinuumPoint {
@@ -120,6 +162,9 @@ struct Point {
   /// psi_a,11 (Eq. 18, sigma^2 = 2 theta) at the continuum's theta_1, the DEM's box theta and the
   /// DEM's bin-local theta: how much the impact-speed scale alone moves the singlet aggregation.
   double psi_a11_continuum = 0, psi_a11_dem_global = 0, psi_a11_dem_local = 0;
+  /// The DEM's own collisions against Eqs. (17)-(19), (26) (empty unless the runs tracked them).
+  std::vector<CollisionCheck> collision_checks;
+  double singlet_only_breakage_fraction = 0;  ///< of the DEM's collision breakages (NaN: none)
 };
 
 /// The continuum under one open choice at every eps_s, against the DEM.
@@ -186,6 +231,8 @@ Table continuum_table(const Result& r);
 Table errors_table(const Result& r);
 Table choices_table(const Result& r);
 Table inputs_band_table(const Result& r);
+/// One row per (eps_s, size pair) of the collision checks (runs with riser.collision_tracking).
+Table collisions_table(const Result& r);
 /// gnuplot script drawing figure4a.png (phi_i vs eps_s) and figure4b.png (J_i, J_total vs eps_s)
 /// from figure4_dem.csv and figure4_continuum.csv.
 std::string gnuplot_script(int sizes);

@@ -1,6 +1,9 @@
 // Scene keys: gas phase and unbounded riser (Table 3, Sec. 2.2), and the numerics and open model
 // choices of the homogeneous continuum riser (continuum.*). Owned by src/continuum; every
 // choice is explained in docs/theory-riser.md.
+#include "core/error.h"
+#include "core/validate.h"
+#include "scene/scene.h"
 #include "scene/schema.h"
 
 namespace cohbench::scene {
@@ -38,6 +41,32 @@ void declare_riser_keys(Schema& s) {
          "coupling interval K dt as a fraction of the gas stable step (one gas step per interval)", riser);
   s.choice("riser.gas_scheme", "heun", {"heun", "euler"}, "gas time scheme (src/gas/gas_solver.h)", riser);
   s.integer("riser.summary_blocks", 10, Range::closed(2, 1000), "blocks of the DEM riser summary's standard errors", riser);
+  // Collision observer of the DEM riser (src/coupling/riser_collisions.h): off by default, it
+  // costs a sample every t_c/10. Its definition and defaults are the shear DEM's (shear.* keys).
+  s.boolean("riser.collision_tracking", false,
+            "run the shear DEM's collision tracker on the riser (outcomes per size pair, impact speeds, daughters; "
+            "docs/theory-riser-dem.md \"Collisions\")", riser);
+  s.real("riser.collision_sample_contact_times", 0.1, "-", Range::open_closed(0.0, 0.1),
+         "collision observer sample interval K*dt as a fraction of t_c (as shear.sample_contact_times)", riser);
+  s.real("riser.collision_settle_contact_times", 10.0, "-", Range::closed(1.0, 1000.0),
+         "tau_settle / t_c of the riser's collision tracker (as shear.settle_contact_times)", riser);
+  s.real("riser.collision_decide_contact_times", 5.0, "-", Range::closed(0.0, 1000.0),
+         "tau_decide / t_c of the riser's collision tracker (as shear.decide_contact_times); <= "
+         "riser.collision_settle_contact_times", riser);
+  s.real("riser.collision_max_contact_times", 100.0, "-", Range::closed(1.0, 1e5),
+         "tau_max / t_c of the riser's collision tracker (as shear.max_collision_contact_times); >= "
+         "riser.collision_settle_contact_times", riser);
+  s.add_check([](const Scene& sc) {
+    if (!sc.has("riser.collision_max_contact_times")) return;
+    const double mx = sc.real("riser.collision_max_contact_times"), st = sc.real("riser.collision_settle_contact_times");
+    const double de = sc.real("riser.collision_decide_contact_times");
+    if (de > st)
+      throw InvalidParameter("scene key riser.collision_decide_contact_times = " + format_number(de) +
+                             ": must be <= riser.collision_settle_contact_times = " + format_number(st));
+    if (mx < st)
+      throw InvalidParameter("scene key riser.collision_max_contact_times = " + format_number(mx) +
+                             ": must be >= riser.collision_settle_contact_times = " + format_number(st));
+  });
 
   // ---- continuum riser: numerics (Boost.Odeint) ----
   s.choice("continuum.stepper", "dopri5", {"dopri5", "cash_karp54", "msbdf"},

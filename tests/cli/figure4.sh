@@ -5,7 +5,7 @@
 # a tiny box (8 x 16 x 8 cells) for 10 ms at two eps_s: seconds, not a steady state
 TINY="--set riser.width=0.001024 --set riser.height=0.002048 --set riser.duration=0.01 --set riser.averaging_start=0.005 --set riser.output_interval=5e-4 --set riser.checkpoint_interval=0.005"
 expect_rc 0 "help" -- "$CLI" figure4 --help
-for o in --out --quick --full --inputs --json --replicates --jobs --eps-s --input-samples --no-plots; do
+for o in --out --quick --full --inputs --json --replicates --jobs --eps-s --input-samples --no-plots --collisions; do
   expect_grep "$TMP/out" -- "$o" "help names $o"
 done
 # shellcheck disable=SC2086
@@ -75,6 +75,33 @@ sed '/^#/d' "$TMP/a/figure4_dem.csv" | cut -d, -f1-40 > "$TMP/dem1"
 expect_rc 0 "rerun reuses" -- "$CLI" figure4 --quick --out "$TMP/a" --eps-s 0.0075 0.02 $TINY --input-samples 0 --no-plots
 sed '/^#/d' "$TMP/a/figure4_dem.csv" | cut -d, -f1-40 > "$TMP/dem2"
 checks=$((checks + 1)); cmp -s "$TMP/dem1" "$TMP/dem2" || { echo "FAIL: rerun changed the DEM table"; fails=$((fails + 1)); }
+# --collisions: the runs track their collisions (riser.collision_tracking) without changing them
+# shellcheck disable=SC2086
+expect_rc 0 "collisions run" -- "$CLI" figure4 --quick --collisions --out "$TMP/c" --eps-s 0.02 $TINY --input-samples 0 --no-plots --json
+cp "$TMP/out" "$TMP/c.json"
+checks=$((checks + 1)); [ -s "$TMP/c/figure4_collisions.csv" ] || { echo "FAIL: figure4_collisions.csv not written"; fails=$((fails + 1)); }
+sed '/^#/d' "$TMP/a/figure4_dem.csv" | sed -n 3p | cut -d, -f1-48 > "$TMP/plain"
+sed '/^#/d' "$TMP/c/figure4_dem.csv" | sed -n 2p | cut -d, -f1-48 > "$TMP/tracked"
+checks=$((checks + 1)); cmp -s "$TMP/plain" "$TMP/tracked" || { echo "FAIL: collision tracking changed the DEM results"; fails=$((fails + 1)); }
+python3 - "$TMP/c.json" "$TMP/c/dem/eps_0.02/r0/summary.json" <<'PY' || { echo "FAIL: collision keys"; fails=$((fails + 1)); }
+import json, sys
+r = json.load(open(sys.argv[1]))["results"][0]
+c = r["collisions"]
+for k in ["pairs", "breakages", "singlet_only_breakage_fraction", "fragment_size_counts", "collisions_above_S"]:
+    assert k in c, k
+s = json.load(open(sys.argv[2]))["collisions"]
+run = s["run"]
+assert run["collisions_started"] == run["collisions_decided"] + s["pending_at_end"], run
+assert run["bond_onsets_between_bodies"] >= run["collisions_started"], run
+assert s["sample_interval_s"] <= 0.1 * s["contact_time_s"] * (1 + 1e-12), s
+assert len(c["pairs"]) == len([p for p in s["pairs"] if p["j"] <= 5 and p["collisions"] > 0])
+for p in c["pairs"]:
+    for k in ["psi_a", "psi_a_ci", "psi_a_eq18_dem_theta", "psi_b", "impact_mean_m_s", "rate_per_m3_s", "rate_eq17_dem_theta_per_m3_s"]:
+        assert k in p, k
+    lo, hi = p["psi_a_ci"]
+    assert lo <= p["psi_a"] <= hi, p
+PY
+checks=$((checks + 1))
 # bad input: exit 2, the message names the option, its value and the range; nothing written
 bad() {
   local what=$1 msg=$2; shift 3
