@@ -61,17 +61,7 @@ void declare_dem_keys(Schema& s) {
            shear);
   s.integer("shear.summary_blocks", 20, Range::closed(2, 10000),
             "blocks for the standard error of the summary temperature (block averaging)", shear);
-  s.add_check([](const Scene& sc) {
-    if (!sc.has("shear.max_collision_contact_times")) return;
-    const double mx = sc.real("shear.max_collision_contact_times"), st = sc.real("shear.settle_contact_times");
-    const double de = sc.real("shear.decide_contact_times");
-    if (de > st)
-      throw InvalidParameter("scene key shear.decide_contact_times = " + format_number(de) +
-                             ": must be <= shear.settle_contact_times = " + format_number(st));
-    if (mx < st)
-      throw InvalidParameter("scene key shear.max_collision_contact_times = " + format_number(mx) +
-                             ": must be >= shear.settle_contact_times = " + format_number(st));
-  });
+  s.add_event_time_check("shear.settle_contact_times", "shear.decide_contact_times", "shear.max_collision_contact_times");
   s.add_check([](const Scene& sc) {
     if (!sc.has("shear.rates")) return;
     const auto& r = sc.reals("shear.rates");

@@ -1,9 +1,6 @@
 // Scene keys: gas phase and unbounded riser (Table 3, Sec. 2.2), and the numerics and open model
 // choices of the homogeneous continuum riser (continuum.*). Owned by src/continuum; every
 // choice is explained in docs/theory-riser.md.
-#include "core/error.h"
-#include "core/validate.h"
-#include "scene/scene.h"
 #include "scene/schema.h"
 
 namespace cohbench::scene {
@@ -56,17 +53,8 @@ void declare_riser_keys(Schema& s) {
   s.real("riser.collision_max_contact_times", 100.0, "-", Range::closed(1.0, 1e5),
          "tau_max / t_c of the riser's collision tracker (as shear.max_collision_contact_times); >= "
          "riser.collision_settle_contact_times", riser);
-  s.add_check([](const Scene& sc) {
-    if (!sc.has("riser.collision_max_contact_times")) return;
-    const double mx = sc.real("riser.collision_max_contact_times"), st = sc.real("riser.collision_settle_contact_times");
-    const double de = sc.real("riser.collision_decide_contact_times");
-    if (de > st)
-      throw InvalidParameter("scene key riser.collision_decide_contact_times = " + format_number(de) +
-                             ": must be <= riser.collision_settle_contact_times = " + format_number(st));
-    if (mx < st)
-      throw InvalidParameter("scene key riser.collision_max_contact_times = " + format_number(mx) +
-                             ": must be >= riser.collision_settle_contact_times = " + format_number(st));
-  });
+  s.add_event_time_check("riser.collision_settle_contact_times", "riser.collision_decide_contact_times",
+                         "riser.collision_max_contact_times");
 
   // ---- continuum riser: numerics (Boost.Odeint) ----
   s.choice("continuum.stepper", "dopri5", {"dopri5", "cash_karp54", "msbdf"},

@@ -1,6 +1,8 @@
 #include "scene/schema.h"
 
 #include "core/error.h"
+#include "core/validate.h"
+#include "scene/scene.h"
 
 namespace cohbench::scene {
 
@@ -94,6 +96,19 @@ void Schema::real_list(std::string key, std::vector<double> def, std::string uni
 }
 
 void Schema::add_check(std::function<void(const Scene&)> check) { checks_.push_back(std::move(check)); }
+
+void Schema::add_event_time_check(std::string settle_key, std::string decide_key, std::string max_key) {
+  add_check([settle_key, decide_key, max_key](const Scene& sc) {
+    if (!sc.has(max_key)) return;
+    const double mx = sc.real(max_key), st = sc.real(settle_key), de = sc.real(decide_key);
+    if (de > st)
+      throw InvalidParameter("scene key " + decide_key + " = " + format_number(de) + ": must be <= " + settle_key + " = " +
+                             format_number(st));
+    if (mx < st)
+      throw InvalidParameter("scene key " + max_key + " = " + format_number(mx) + ": must be >= " + settle_key + " = " +
+                             format_number(st));
+  });
+}
 
 const KeySpec* Schema::find(std::string_view key) const {
   for (const auto& s : specs_)

@@ -52,6 +52,9 @@ class Schema {
                  std::vector<std::string> scenes);
   /// A cross-key check run by Scene::validate(); throw InvalidParameter on violation.
   void add_check(std::function<void(const Scene&)> check);
+  /// The check tau_decide <= tau_settle <= tau_max of a collision tracker's keys (in contact
+  /// times; docs/theory-events.md), for the scenes that hold them.
+  void add_event_time_check(std::string settle_key, std::string decide_key, std::string max_key);
 
   const std::vector<KeySpec>& specs() const { return specs_; }
   const KeySpec* find(std::string_view key) const;
