@@ -46,6 +46,7 @@ COHBENCH_REFERENCE_LONG(figure4_dem, "figure4-dem",
                         "(Table 3 box, 1 s per eps_s; hours: one eps_s per core)") {
   const auto r = figure4_reference(progress);
   Table t = figure4::dem_table(r);
+  t.set_meta("inputs", "reference-data/full-ensemble-continuum-inputs.csv");  // named relative to the source tree
   return t;
 }
 
