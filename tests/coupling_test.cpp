@@ -8,6 +8,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "coupling/filter.h"
 #include "coupling/riser_dem.h"
@@ -421,7 +422,8 @@ TEST(RiserCollisions, NonCohesiveRiserCountsEveryContactOnsetAndOnlyRebounds) {
   EXPECT_EQ(j.at("daughters").at("breakages").get<int>(), 0);
 }
 
-// Checkpoint and resume of a tracked run: the collision summary is the same bit for bit.
+// Checkpoint and resume of a tracked run: the collision summary is the same bit for bit, and the
+// cost split adds the segments.
 TEST(RiserCollisions, ResumedRunGivesTheSameCollisionStatistics) {
   namespace fs = std::filesystem;
   scene::Scene sc = small_riser(true);
@@ -437,10 +439,13 @@ TEST(RiserCollisions, ResumedRunGivesTheSameCollisionStatistics) {
   o.out_dir = a;
   const auto whole = run_riser_dem(sc, o);
   o.out_dir = b;
-  o.stop_after_s = 6e-3;
+  o.stop_after_s = 9e-3;
   EXPECT_FALSE(run_riser_dem(sc, o).finished);
+  const double gas_before = Json::parse(read_file(b / "checkpoint.json")).at("cost_s").at(4).get<double>();
   o.stop_after_s = -1;
   const auto resumed = resume_riser_dem(b, o);
+  // the cost split covers the whole run (9 ms before the stop, 3 ms after), not the last segment
+  EXPECT_GT(resumed.summary.at("cost_s").at("gas").get<double>(), gas_before);
   ASSERT_TRUE(whole.summary.contains("collisions"));
   Json x = whole.summary.at("collisions"), y = resumed.summary.at("collisions");
   x.erase("observer_wall_s"), y.erase("observer_wall_s");

@@ -204,6 +204,9 @@ class RiserRun {
         snapshot_times_ = snapshot_times_from_headers();
       run_commits_ = checkpoint->at("run_commits").get<std::vector<std::string>>();
       wall_before_ = checkpoint->at("wall_s").get<double>();
+      // the cost split of the run so far (absent in checkpoints before it was kept: then the
+      // summary's cost_s covers the segments since the first resume that saved it)
+      if (checkpoint->contains("cost_s")) cost_before_ = checkpoint->at("cost_s").get<std::array<double, 6>>();
       opt_.snapshot_interval_s = checkpoint->at("snapshot_interval").get<double>();
       if (collisions_) collisions_->restore(checkpoint->at("collisions"));
     } else {
@@ -328,6 +331,7 @@ class RiserRun {
     j["snapshot_interval"] = opt_.snapshot_interval_s;
     j["run_commits"] = run_commits_;
     j["wall_s"] = wall_;
+    j["cost_s"] = cost_total();
     Json rows = Json::array();
     for (const auto& r : series_.rows) rows.push_back(sample_json(r));
     j["rows"] = rows;
@@ -450,13 +454,13 @@ class RiserRun {
         riser_->gas_steps() > 0 ? static_cast<double>(riser_->pressure_iterations()) / riser_->gas_steps() : 0.0;
     s["pressure_iterations_max"] = riser_->max_pressure_iterations();
     s["gas_steps"] = riser_->gas_steps();
-    const auto& c = riser_->system().cost();
-    s["cost_s"] = {{"pairs", c.forces_s},
-                   {"neighbours", c.neighbours_s},
-                   {"integration", c.integration_s},
-                   {"external_force_hook", c.external_s},
-                   {"gas", riser_->gas_seconds()},
-                   {"coupling_transfer", riser_->coupling_seconds()}};
+    const auto c = cost_total();  // the whole run, over its resumed segments
+    s["cost_s"] = {{"pairs", c[0]},
+                   {"neighbours", c[1]},
+                   {"integration", c[2]},
+                   {"external_force_hook", c[3]},
+                   {"gas", c[4]},
+                   {"coupling_transfer", c[5]}};
     s["collision_tracking"] = spec_.collision_tracking;
     if (collisions_) {
       s["cost_s"]["collision_observer"] = collisions_->seconds();
@@ -477,6 +481,17 @@ class RiserRun {
     return r;
   }
 
+  // pairs, neighbours, integration, hook, gas, coupling [s]: the segments before this process
+  // (from the checkpoint) plus this one
+  std::array<double, 6> cost_total() const {
+    const auto& c = riser_->system().cost();
+    const std::array<double, 6> now{c.forces_s, c.neighbours_s, c.integration_s, c.external_s, riser_->gas_seconds(),
+                                    riser_->coupling_seconds()};
+    std::array<double, 6> t{};
+    for (std::size_t k = 0; k < 6; ++k) t[k] = cost_before_[k] + now[k];
+    return t;
+  }
+
   scene::Scene scene_;
   RiserDemOptions opt_;
   RiserDemSpec spec_;
@@ -488,6 +503,7 @@ class RiserRun {
   std::vector<double> snapshot_times_;  // [s], one per snapshot written
   std::vector<std::string> run_commits_;
   double wall_before_ = 0, wall_ = 0;
+  std::array<double, 6> cost_before_{};
 };
 
 }  // namespace
