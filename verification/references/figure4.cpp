@@ -3,7 +3,7 @@
 // riser at the same eps_s with the shipped ensemble inputs table (issue 14 item 2).
 //
 // figure4-dem calls figure4::run (the code path of `cohbench figure4 --full --out DIR`); the DEM runs live
-// in DIR = $COHBENCH_FIGURE4_DIR (default runs/figure4-full): each is run, resumed from its
+// in DIR = $COHBENCH_FIGURE4_DIR (default <source tree>/runs/figure4-full): each is run, resumed from its
 // checkpoint, or reused when finished, so a rerun costs nothing. figure4-continuum is the
 // continuum side alone (figure4::continuum_side, the same solve as inside figure4::run): seconds.
 // $COHBENCH_FIGURE4_DEPTH = quick | default | full (default full) picks another depth for trials;
@@ -11,6 +11,7 @@
 //
 // Run: cohbench reference regenerate --all --only '^figure4-'
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "core/error.h"
@@ -34,7 +35,10 @@ figure4::Result figure4_reference(ProgressSink* progress) {
     o.depth = figure4::Depth::Full;
   else
     throw InvalidParameter("COHBENCH_FIGURE4_DEPTH = " + d + ": must be quick, default or full");
-  o.out_dir = dir != nullptr && *dir != '\0' ? std::filesystem::path(dir) : std::filesystem::path("runs/figure4-" + d);
+  // default: the source tree's runs/ (as `verify --full` uses), so that CTest, which runs in the
+  // build tree, reuses the sweep there instead of starting another one
+  o.out_dir = dir != nullptr && *dir != '\0' ? std::filesystem::path(dir)
+                                              : std::filesystem::path(COHBENCH_SOURCE_DIR) / "runs" / ("figure4-" + d);
   o.explain = false;
   o.plots = false;
   return figure4::run(scene::Scene::embedded(scene::kRiserScene), o, {}, progress);
