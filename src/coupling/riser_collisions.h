@@ -63,8 +63,6 @@ class RiserCollisions {
 
   /// One sample of the system (the caller calls it at step 0 and every sample_steps steps).
   void observe(const dem::DemSystem& sys);
-  /// Whether a DEM step count is a sample step.
-  bool due(std::int64_t steps) const { return steps % spec_.sample_steps == 0; }
 
   const RiserCollisionSpec& spec() const { return spec_; }
   const std::map<std::pair<int, int>, RiserPairStats>& pairs() const { return pairs_; }
