@@ -1,12 +1,14 @@
 // Benchmark: one gas step (src/gas, Heun: two projected stages) at the paper's riser grid —
 // Table 3 box 0.3234375 x 1.4375 x 0.3234375 cm, cells of 2 d_1 = 128 um: 25 x 112 x 25 = 70,000
-// cells — for the three pressure preconditioners (FFT, Jacobi, incomplete Cholesky) and two
+// cells — for the three pressure preconditioners (FFT, Jacobi, incomplete Cholesky) and three
 // eps_g fields:
 //   uniform     eps_g = 0.99 everywhere (a perfectly filtered eps_s = 0.01), where the FFT
 //               preconditioner is the exact inverse;
 //   unfiltered  eps_g = 1 - 0.065 n_c with n_c ~ Poisson(0.154) particles per cell (mean eps_s
 //               = 0.01; a 64 um particle fills 6.5 % of a 128 um cell): the roughest field the
-//               coupling could deposit, eps_g in [0.74, 1].
+//               coupling could deposit, eps_g in [0.74, 1];
+//   clustered   a smooth banded field, eps_s = 0.01 (1 + 0.9 sin(4 pi y/H) cos(2 pi x/W)) (mean
+//               0.01, range 0.001-0.019), the shape a filtered clustered riser deposits.
 // The gas carries the Table 3 mean velocity 0.515 m/s in y plus a 5 % random perturbation,
 // gravity, the balancing mean gradient and a per-cell drag reaction equal to the local particle
 // weight, and each iteration steps the evolving state (warm-started pressure solves, as in a run).
@@ -34,7 +36,9 @@ constexpr double kCellFill = 0.065;    // (pi/6) d^3 / (2 d)^3 for one particle 
 constexpr double kEpsS = 0.01;         // mean solids fraction
 constexpr double kG = 9.81;            // [m/s^2]
 
-std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered, TimeScheme scheme, double tol) {
+enum class Field { Uniform, Unfiltered, Clustered };
+
+std::unique_ptr<GasSolver> make_riser(Preconditioner pc, Field field, TimeScheme scheme, double tol) {
   const GridSpec spec = grid_for_box({0.3234375e-2, 1.4375e-2, 0.3234375e-2}, 128e-6);  // Table 3
   GasParams p;  // air of Table 3
   p.preconditioner = pc;
@@ -46,8 +50,14 @@ std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered, TimeSc
   std::mt19937_64 rng(42);
   std::poisson_distribution<int> count(kEpsS / kCellFill);
   std::vector<double> eps(n, 1 - kEpsS);
-  if (unfiltered)
+  if (field == Field::Unfiltered)
     for (double& e : eps) e = 1 - kCellFill * count(rng);
+  if (field == Field::Clustered)
+    for (std::size_t c = 0; c < n; ++c) {
+      const auto ijk = s.grid().ijk(c);
+      const double y = (ijk[1] + 0.5) / s.grid().n(1), x = (ijk[0] + 0.5) / s.grid().n(0);
+      eps[c] = 1 - kEpsS * (1 + 0.9 * std::sin(4 * M_PI * y) * std::cos(2 * M_PI * x));
+    }
   double mean_eps = 0;
   for (double e : eps) mean_eps += e;
   mean_eps /= static_cast<double>(n);
@@ -71,9 +81,9 @@ std::unique_ptr<GasSolver> make_riser(Preconditioner pc, bool unfiltered, TimeSc
   return sp;
 }
 
-void BM_GasStep(benchmark::State& st, Preconditioner pc, bool unfiltered, TimeScheme scheme = TimeScheme::Heun,
+void BM_GasStep(benchmark::State& st, Preconditioner pc, Field field, TimeScheme scheme = TimeScheme::Heun,
                 double tol = 1e-10) {
-  const auto sp = make_riser(pc, unfiltered, scheme, tol);
+  const auto sp = make_riser(pc, field, scheme, tol);
   GasSolver& s = *sp;
   long iters = 0, steps = 0;
   double dt_sum = 0;
@@ -96,16 +106,20 @@ void BM_GasStep(benchmark::State& st, Preconditioner pc, bool unfiltered, TimeSc
 }
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_GasStep, fft_uniform, Preconditioner::Fft, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered, Preconditioner::Fft, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, jacobi_uniform, Preconditioner::Jacobi, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, jacobi_unfiltered, Preconditioner::Jacobi, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, ichol_uniform, Preconditioner::IncompleteCholesky, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, ichol_unfiltered, Preconditioner::IncompleteCholesky, true)->Unit(benchmark::kMillisecond);
-
-BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_tol1e-8, Preconditioner::Fft, true, TimeScheme::Heun, 1e-8)
+BENCHMARK_CAPTURE(BM_GasStep, fft_uniform, Preconditioner::Fft, Field::Uniform)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered, Preconditioner::Fft, Field::Unfiltered)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, fft_clustered, Preconditioner::Fft, Field::Clustered)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, jacobi_uniform, Preconditioner::Jacobi, Field::Uniform)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, jacobi_unfiltered, Preconditioner::Jacobi, Field::Unfiltered)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_euler, Preconditioner::Fft, true, TimeScheme::Euler, 1e-10)
+BENCHMARK_CAPTURE(BM_GasStep, ichol_uniform, Preconditioner::IncompleteCholesky, Field::Uniform)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, ichol_unfiltered, Preconditioner::IncompleteCholesky, Field::Unfiltered)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_tol1e-8, Preconditioner::Fft, Field::Unfiltered, TimeScheme::Heun, 1e-8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GasStep, fft_unfiltered_euler, Preconditioner::Fft, Field::Unfiltered, TimeScheme::Euler, 1e-10)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -45,6 +45,21 @@ TEST(DemEventsUnionFind, ComponentsNumberedBySmallestMember) {
   EXPECT_THROW(find_agglomerates(3, {{0, 3}}), InvalidParameter);
 }
 
+TEST(DemEvents, ObserverSampleStepsKeepKdtWithinATenthOfTheContactTime) {
+  // t_c = 1e-5 s, dt = 1.3e-7 s: K = floor(0.05 t_c / dt) = 3, K dt <= t_c/10
+  EXPECT_EQ(observer_sample_steps("k", 0.05, 1e-5, 1.3e-7), 3);
+  EXPECT_EQ(observer_sample_steps("k", 0.1, 1e-5, 1e-6), 1);  // K dt = t_c/10 exactly is allowed
+  // dt > t_c/10: refused with the key's name, unless the observer does not run
+  try {
+    observer_sample_steps("riser.collision_sample_contact_times", 0.05, 1e-5, 2e-6);
+    FAIL() << "no error";
+  } catch (const cohbench::InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("riser.collision_sample_contact_times"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("t_c/10"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(observer_sample_steps("k", 0.05, 1e-5, 2e-6, false), 1);
+}
+
 TEST(DemEvents, SingletsStickingIsOneAgglomeration) {
   Driver d(3);
   d.sample({});

@@ -77,6 +77,50 @@ TEST(GasGrid, RiserBoxAtTwoDiametersGives25x112x25Cells) {
   EXPECT_EQ(pg.size(), 25u * 112u * 25u);
 }
 
+TEST(GasGrid, ForEachCellVisitsEveryCellInOrderWithItsPeriodicNeighbours) {
+  // nx = 3 is the smallest line (interior of one cell); the others exercise longer interiors
+  for (const GridSpec& spec : {GridSpec{{1e-3, 2e-3, 3e-3}, {3, 4, 5}}, small_grid(), GridSpec{{1e-3, 1e-3, 1e-3}, {17, 3, 3}}}) {
+    const PeriodicGrid g(spec);
+    std::size_t expected = 0;
+    bool ok = true;
+    g.for_each_cell([&](std::size_t c, const std::array<std::ptrdiff_t, 3>& up, const std::array<std::ptrdiff_t, 3>& down) {
+      ok = ok && c == expected++;
+      for (int a = 0; a < 3; ++a) {
+        const auto i = static_cast<std::ptrdiff_t>(c);
+        ok = ok && static_cast<std::size_t>(i + up[static_cast<std::size_t>(a)]) == g.plus(c, a) &&
+             static_cast<std::size_t>(i + down[static_cast<std::size_t>(a)]) == g.minus(c, a);
+      }
+    });
+    EXPECT_TRUE(ok) << spec.cells[0] << " x " << spec.cells[1] << " x " << spec.cells[2];
+    EXPECT_EQ(expected, g.size());
+  }
+}
+
+TEST(GasPoisson, MatrixFreeOperatorIsTheAssembledStencil) {
+  // PoissonOperator (the FFT solves' -L_eps) against PressurePoisson::apply (L_eps, written
+  // independently from the index tables) on a random field
+  const PeriodicGrid g(small_grid());
+  const RandomFields rf = random_fields(g, 8);
+  FaceField ef;
+  for (int a = 0; a < 3; ++a) {
+    ef[static_cast<std::size_t>(a)].resize(g.size());
+    for (std::size_t c = 0; c < g.size(); ++c)
+      ef[static_cast<std::size_t>(a)][c] = 0.5 * (rf.eps[c] + rf.eps[g.minus(c, a)]);
+  }
+  PressurePoisson pp(g, Preconditioner::Fft, 1e-12, 1000);
+  pp.update(ef);
+  PoissonOperator op(&g);
+  op.set_coefficients(ef);
+  const std::vector<double>& x = rf.u[1];
+  std::vector<double> y(g.size()), Lx;
+  op.apply(x.data(), y.data());
+  pp.apply(x, Lx);
+  double scale = 0;
+  for (double v : Lx) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t c = 0; c < g.size(); ++c) EXPECT_NEAR(y[c], -Lx[c], 1e-13 * scale) << "cell " << c;
+}
+
 TEST(GasGrid, StencilWeightsSumToOneAndReproduceLinearFunctions) {
   const PeriodicGrid g(small_grid());
   std::vector<double> f(g.size());

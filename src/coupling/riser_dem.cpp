@@ -66,6 +66,7 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
   p.gas.viscosity = s.real("gas.viscosity");
   p.gas.gravity = {0.0, -p.gravity_m_s2, 0.0};
   p.gas.scheme = gas::time_scheme_from_string(s.choice("riser.gas_scheme"));
+  p.gas.preconditioner = gas::preconditioner_from_string(s.choice("riser.gas_preconditioner"));
   // the balancing mean gradient: G = -(rho_g V_g + M_s) |g| / V in y (Sec. 2.2.1)
   const double vs = p.particles * vp;
   const double ms = p.density_kg_m3 * vs;
@@ -84,12 +85,11 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
     c.contact_time_s = dem::hertz_contact_time(0.5 * p.diameter_m, mass, p.dem.youngs_modulus_pa, p.dem.poisson_ratio,
                                                s.real("dem.reference_impact_speed"));
     const double dt = p.dem.dt_s;
-    c.sample_steps = std::max<std::int64_t>(
-        1, static_cast<std::int64_t>(std::floor(s.real("riser.collision_sample_contact_times") * c.contact_time_s / dt)));
+    // the t_c/10 requirement only binds when the observer runs
+    c.sample_steps = dem::observer_sample_steps("riser.collision_sample_contact_times",
+                                                s.real("riser.collision_sample_contact_times"), c.contact_time_s, dt,
+                                                p.collision_tracking);
     c.sample_interval_s = static_cast<double>(c.sample_steps) * dt;
-    if (p.collision_tracking && c.sample_interval_s > 0.1 * c.contact_time_s * (1 + 1e-12))
-      throw InvalidParameter("riser.collision_sample_contact_times: dt = " + format_number(dt) + " s exceeds t_c/10 = " +
-                             format_number(0.1 * c.contact_time_s) + " s, so the collision observer cannot sample every t_c/10");
     c.events.settle_time_s = s.real("riser.collision_settle_contact_times") * c.contact_time_s;
     c.events.decide_time_s = s.real("riser.collision_decide_contact_times") * c.contact_time_s;
     c.events.max_duration_s = s.real("riser.collision_max_contact_times") * c.contact_time_s;

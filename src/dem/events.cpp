@@ -2,6 +2,7 @@
 #include "dem/events.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -22,6 +23,15 @@ std::vector<std::uint32_t> sorted_union(const std::vector<std::uint32_t>& a, con
   return u;
 }
 }  // namespace
+
+std::int64_t observer_sample_steps(const char* key, double fraction, double contact_time_s, double dt_s,
+                                   bool require_tenth) {
+  const auto k = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(fraction * contact_time_s / dt_s)));
+  if (require_tenth && static_cast<double>(k) * dt_s > 0.1 * contact_time_s * (1 + 1e-12))
+    throw InvalidParameter(std::string(key) + ": dt = " + format_number(dt_s) + " s exceeds t_c/10 = " +
+                           format_number(0.1 * contact_time_s) + " s, so the observers cannot sample every t_c/10");
+  return k;
+}
 
 const char* outcome_name(Outcome o) {
   switch (o) {

@@ -67,6 +67,13 @@ struct EventParams {
 };
 void validate(const EventParams& p);  // throws InvalidParameter
 
+/// The observers' sampling interval in DEM steps: K = max(1, floor(fraction t_c / dt)), fraction
+/// in (0, 0.1] (the keys' range), so that K dt <= t_c/10 and no contact is born and ended unseen.
+/// With require_tenth, throws InvalidParameter naming key when even K = 1 exceeds t_c/10 (dt > t_c/10).
+/// contact_time_s = t_c at dem.reference_impact_speed [s], dt_s the DEM step [s].
+std::int64_t observer_sample_steps(const char* key, double fraction, double contact_time_s, double dt_s,
+                                   bool require_tenth = true);
+
 /// One decided collision.
 struct EpisodeRecord {
   Outcome outcome = Outcome::Rebound;

@@ -65,11 +65,8 @@ Plan make_plan(const scene::Scene& sc, int threads) {
                                         sc.real("dem.reference_impact_speed"));
   const double dt = p.cfg.dt_s;
   // K dt <= shear.sample_contact_times * t_c (<= t_c/10 by the key's range).
-  p.sample_steps = std::max<std::int64_t>(
-      1, static_cast<std::int64_t>(std::floor(sc.real("shear.sample_contact_times") * p.contact_time_s / dt)));
-  if (static_cast<double>(p.sample_steps) * dt > 0.1 * p.contact_time_s * (1 + 1e-12))
-    throw InvalidParameter("shear.sample_contact_times: dt = " + format_number(dt) + " s exceeds t_c/10 = " +
-                           format_number(0.1 * p.contact_time_s) + " s, so the observers cannot sample every t_c/10");
+  p.sample_steps = observer_sample_steps("shear.sample_contact_times", sc.real("shear.sample_contact_times"),
+                                         p.contact_time_s, dt);
   p.settle_time_s = sc.real("shear.settle_contact_times") * p.contact_time_s;
   p.max_collision_s = sc.real("shear.max_collision_contact_times") * p.contact_time_s;
   p.decide_s = sc.real("shear.decide_contact_times") * p.contact_time_s;

@@ -81,10 +81,17 @@ GasSolver::GasSolver(const GridSpec& grid, const GasParams& params)
 }
 
 void GasSolver::face_fractions(const std::vector<double>& eps, FaceField& eps_f) const {
-  for (int a = 0; a < 3; ++a) {
-    auto& f = eps_f[static_cast<std::size_t>(a)];
-    for (std::size_t c = 0; c < grid_.size(); ++c) f[c] = 0.5 * (eps[c] + eps[grid_.minus(c, a)]);
-  }
+  using Off = std::array<std::ptrdiff_t, 3>;
+  const double* const e = eps.data();
+  double* const fx = eps_f[0].data();
+  double* const fy = eps_f[1].data();
+  double* const fz = eps_f[2].data();
+  grid_.for_each_cell([&](std::size_t c, const Off&, const Off& down) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
+    fx[c] = 0.5 * (e[c] + e[i + down[0]]);
+    fy[c] = 0.5 * (e[c] + e[i + down[1]]);
+    fz[c] = 0.5 * (e[c] + e[i + down[2]]);
+  });
 }
 
 void GasSolver::set_eps(const std::vector<double>& eps, EpsUpdate keep) {
@@ -185,15 +192,23 @@ Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps,
   const double rho = params_.density, mu = params_.viscosity;
   const double h[3] = {grid_.h(0), grid_.h(1), grid_.h(2)};
   using Off = std::array<std::ptrdiff_t, 3>;
-  auto at = [](std::size_t c, std::ptrdiff_t o) { return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + o); };
+  // The kernels read and write through raw pointers hoisted out of the loops, so that the
+  // compiler sees loop-invariant bases and vectorises the x-line interiors of for_each_cell.
+  const double* const ux = u[0].data();
+  const double* const uy = u[1].data();
+  const double* const uz = u[2].data();
+  const double* const up3[3] = {ux, uy, uz};
+  const double* const ep = eps.data();
+  double* const div = div_.data();
+  double* const w = work_.data();
   // div u per cell (for the (2/3) div u I part of tau)
   grid_.for_each_cell([&](std::size_t c, const Off& up, const Off&) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
     double d = 0;
-    for (int b = 0; b < 3; ++b) {
-      const auto& ub = u[static_cast<std::size_t>(b)];
-      d += (ub[at(c, up[static_cast<std::size_t>(b)])] - ub[c]) / h[b];
-    }
-    div_[c] = d;
+    d += (ux[i + up[0]] - ux[i]) / h[0];
+    d += (uy[i + up[1]] - uy[i]) / h[1];
+    d += (uz[i + up[2]] - uz[i]) / h[2];
+    div[c] = d;
   });
   const FaceField* src = &src_;
   if (source_fn_) {
@@ -204,42 +219,46 @@ Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps,
   const double vol = grid_.cell_volume();
   for (int a = 0; a < 3; ++a) {
     const auto sa = static_cast<std::size_t>(a);
-    const auto& ua = u[sa];
-    auto& ra = r[sa];
+    const double* const ua = up3[a];
+    const double* const ea = eps_f[sa].data();
+    const double* const sra = (*src)[sa].data();
+    double* const ra = r[sa].data();
     const double body = rho * params_.gravity[sa] - params_.mean_pressure_gradient[sa];
+    for (std::size_t c = 0; c < n; ++c) ra[c] = ea[c] * body + sra[c];
     double e = 0;
-    for (std::size_t c = 0; c < n; ++c) {
-      ra[c] = eps_f[sa][c] * body + (*src)[sa][c];
-      e += ra[c];
-    }
+    for (std::size_t c = 0; c < n; ++c) e += ra[c];
     ext[sa] = e * vol;
+    const double ha = h[a];
     for (int b = 0; b < 3; ++b) {
       const auto sb = static_cast<std::size_t>(b);
-      const auto& ub = u[sb];
-      const auto& mb_eps = eps_f[sb];
+      const double* const ub = up3[b];
+      const double* const mb_eps = eps_f[sb].data();
+      const double hb = h[b];
       // F[c]: flux of a-momentum through the upper b-side of the control volume of a-face c,
       // advective (rho eps u_b u_a) minus viscous (tau_ab). [Morinishi1998]
       if (a == b) {  // at the centre of cell c
         grid_.for_each_cell([&](std::size_t c, const Off& up, const Off&) {
-          const std::size_t cp = at(c, up[sa]);
-          const double m = 0.5 * (eps_f[sa][c] * ua[c] + eps_f[sa][cp] * ua[cp]);
+          const std::size_t cp = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + up[sa]);
+          const double m = 0.5 * (ea[c] * ua[c] + ea[cp] * ua[cp]);
           const double adv = rho * m * 0.5 * (ua[c] + ua[cp]);
-          const double tau = eps[c] * mu * (2 * (ua[cp] - ua[c]) / h[a] - kStokesBulk * div_[c]);
-          work_[c] = adv - tau;
+          const double tau = ep[c] * mu * (2 * (ua[cp] - ua[c]) / ha - kStokesBulk * div[c]);
+          w[c] = adv - tau;
         });
       } else {  // at the edge between a-faces c and c + e_b
         grid_.for_each_cell([&](std::size_t c, const Off& up, const Off& down) {
-          const std::size_t cb = at(c, up[sb]), cba = at(cb, down[sa]), ca = at(c, down[sa]);
+          const std::ptrdiff_t i = static_cast<std::ptrdiff_t>(c);
+          const std::size_t cb = static_cast<std::size_t>(i + up[sb]), cba = static_cast<std::size_t>(i + up[sb] + down[sa]),
+                            ca = static_cast<std::size_t>(i + down[sa]);
           const double m = 0.5 * (mb_eps[cb] * ub[cb] + mb_eps[cba] * ub[cba]);
           const double adv = rho * m * 0.5 * (ua[c] + ua[cb]);
-          const double e_edge = 0.25 * (eps[c] + eps[ca] + eps[cb] + eps[cba]);
-          const double tau = e_edge * mu * ((ua[cb] - ua[c]) / h[b] + (ub[cb] - ub[cba]) / h[a]);
-          work_[c] = adv - tau;
+          const double e_edge = 0.25 * (ep[c] + ep[ca] + ep[cb] + ep[cba]);
+          const double tau = e_edge * mu * ((ua[cb] - ua[c]) / hb + (ub[cb] - ub[cba]) / ha);
+          w[c] = adv - tau;
         });
       }
-      const double ih = 1 / h[b];
+      const double ih = 1 / hb;
       grid_.for_each_cell([&](std::size_t c, const Off&, const Off& down) {
-        ra[c] -= (work_[c] - work_[at(c, down[sb])]) * ih;  // [Kellogg2023, Eq. (31)]
+        ra[c] -= (w[c] - w[static_cast<std::ptrdiff_t>(c) + down[sb]]) * ih;  // [Kellogg2023, Eq. (31)]
       });
     }
   }
@@ -247,32 +266,51 @@ Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps,
 }
 
 PoissonStats GasSolver::project(FaceField& u, double dt, std::vector<double>& phi) {
-  const std::size_t n = grid_.size();
+  using Off = std::array<std::ptrdiff_t, 3>;
   const double rho = params_.density;
+  const double h[3] = {grid_.h(0), grid_.h(1), grid_.h(2)};
+  const double* const ex = eps_f_new_[0].data();
+  const double* const ey = eps_f_new_[1].data();
+  const double* const ez = eps_f_new_[2].data();
+  double* const ux = u[0].data();
+  double* const uy = u[1].data();
+  double* const uz = u[2].data();
+  const double* const rate = rate_.data();
+  double* const b = work_.data();
   // b = (rho/dt) (div(eps_f u*) + r): the discrete Eq. (30) after the correction. [Kellogg2023, Eq. (30)]
-  for (std::size_t c = 0; c < n; ++c) {
+  grid_.for_each_cell([&](std::size_t c, const Off& up, const Off&) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
     double d = 0;
-    for (int a = 0; a < 3; ++a) {
-      const auto sa = static_cast<std::size_t>(a);
-      const std::size_t cp = grid_.plus(c, a);
-      d += (eps_f_new_[sa][cp] * u[sa][cp] - eps_f_new_[sa][c] * u[sa][c]) / grid_.h(a);
-    }
-    work_[c] = rho / dt * (d + rate_[c]);
-  }
+    d += (ex[i + up[0]] * ux[i + up[0]] - ex[c] * ux[c]) / h[0];
+    d += (ey[i + up[1]] * uy[i + up[1]] - ey[c] * uy[c]) / h[1];
+    d += (ez[i + up[2]] * uz[i + up[2]] - ez[c] * uz[c]) / h[2];
+    b[c] = rho / dt * (d + rate[c]);
+  });
   const PoissonStats st = poisson_->solve(work_, phi);
-  for (int a = 0; a < 3; ++a) {
-    const auto sa = static_cast<std::size_t>(a);
-    const double k = dt / (rho * grid_.h(a));
-    for (std::size_t c = 0; c < n; ++c) u[sa][c] -= k * (phi[c] - phi[grid_.minus(c, a)]);
-  }
+  const double* const f = phi.data();
+  const double kx = dt / (rho * h[0]), ky = dt / (rho * h[1]), kz = dt / (rho * h[2]);
+  grid_.for_each_cell([&](std::size_t c, const Off&, const Off& down) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
+    ux[c] -= kx * (f[c] - f[i + down[0]]);
+    uy[c] -= ky * (f[c] - f[i + down[1]]);
+    uz[c] -= kz * (f[c] - f[i + down[2]]);
+  });
   return st;
 }
 
 void GasSolver::update_pressure_gradient() {
-  for (int a = 0; a < 3; ++a) {
-    const auto sa = static_cast<std::size_t>(a);
-    for (std::size_t c = 0; c < grid_.size(); ++c) gp_[sa][c] = (p_[c] - p_[grid_.minus(c, a)]) / grid_.h(a);
-  }
+  using Off = std::array<std::ptrdiff_t, 3>;
+  const double h[3] = {grid_.h(0), grid_.h(1), grid_.h(2)};
+  const double* const p = p_.data();
+  double* const gx = gp_[0].data();
+  double* const gy = gp_[1].data();
+  double* const gz = gp_[2].data();
+  grid_.for_each_cell([&](std::size_t c, const Off&, const Off& down) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
+    gx[c] = (p[c] - p[i + down[0]]) / h[0];
+    gy[c] = (p[c] - p[i + down[1]]) / h[1];
+    gz[c] = (p[c] - p[i + down[2]]) / h[2];
+  });
 }
 
 StepStats GasSolver::step(double dt) {

@@ -76,7 +76,10 @@ class PeriodicGrid {
   std::array<int, 3> ijk(std::size_t c) const;
   /// Calls f(c, up, down) for every cell c in index order, with up[a] / down[a] the index offsets
   /// of its periodic neighbours along axis a (plus(c, a) = c + up[a], minus(c, a) = c + down[a]).
-  /// Computed from (i, j, k) in registers: the stencil loops' fast path (no table loads).
+  /// Computed from (i, j, k) in registers: the stencil loops' fast path (no table loads). Each
+  /// x-line is walked as its first cell, its interior (x offsets +1 and -1, loop-invariant, so that
+  /// the compiler can vectorise the kernel) and its last cell; every cell sees the same offsets,
+  /// hence the same arithmetic, in any split.
   template <class F>
   void for_each_cell(F&& f) const {
     const int nx = spec_.cells[0], ny = spec_.cells[1], nz = spec_.cells[2];
@@ -89,11 +92,20 @@ class PeriodicGrid {
       for (int j = 0; j < ny; ++j) {
         up[1] = j + 1 < ny ? sy : -(ny - 1) * sy;
         down[1] = j > 0 ? -sy : (ny - 1) * sy;
-        for (int i = 0; i < nx; ++i, ++c) {
-          up[0] = i + 1 < nx ? 1 : -(nx - 1);
-          down[0] = i > 0 ? -1 : nx - 1;
-          f(c, up, down);
-        }
+        // i = 0 (nx >= kMinCells = 3, so the interior is never empty)
+        up[0] = 1;
+        down[0] = nx - 1;
+        f(c, up, down);
+        ++c;
+        const std::array<std::ptrdiff_t, 3> iu{1, up[1], up[2]}, id{-1, down[1], down[2]};
+        // a signed index from the line's start: GCC 12 vectorises this form, not "c < end"
+        const std::ptrdiff_t c0 = static_cast<std::ptrdiff_t>(c), m = nx - 2;
+        for (std::ptrdiff_t i = 0; i < m; ++i) f(static_cast<std::size_t>(c0 + i), iu, id);
+        c += static_cast<std::size_t>(m);
+        up[0] = -(nx - 1);  // i = nx - 1
+        down[0] = -1;
+        f(c, up, down);
+        ++c;
       }
     }
   }

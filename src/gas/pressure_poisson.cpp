@@ -114,7 +114,7 @@ void FftPreconditioner::set_scale(double mean_diagonal) {
   for (std::size_t c = 0; c < eig_.size(); ++c) inv_eig_[c] = c == 0 ? 0.0 : 1 / (eps_ref * eig_[c] * n);
 }
 
-Eigen::VectorXd FftPreconditioner::solve(const Eigen::VectorXd& r) const {
+const Eigen::VectorXd& FftPreconditioner::solve(const Eigen::VectorXd& r) const {
   // z = (-eps_ref L_1)^+ r: forward real-to-complex transform, divide, inverse
   Fftw& f = *fftw_;
   for (std::size_t c = 0; c < f.n_real; ++c) f.real[c] = r(static_cast<Eigen::Index>(c));
@@ -124,9 +124,50 @@ Eigen::VectorXd FftPreconditioner::solve(const Eigen::VectorXd& r) const {
     f.half[c][1] *= inv_eig_[c];
   }
   fftw_execute(f.inv);
-  Eigen::VectorXd z(static_cast<Eigen::Index>(f.n_real));
-  for (std::size_t c = 0; c < f.n_real; ++c) z(static_cast<Eigen::Index>(c)) = f.real[c];
-  return z;
+  z_.resize(static_cast<Eigen::Index>(f.n_real));
+  for (std::size_t c = 0; c < f.n_real; ++c) z_(static_cast<Eigen::Index>(c)) = f.real[c];
+  return z_;
+}
+
+void PoissonOperator::set_coefficients(const std::array<std::vector<double>, 3>& eps_face) {
+  using Off = std::array<std::ptrdiff_t, 3>;
+  const std::size_t n = grid_->size();
+  const double ih2[3] = {1 / (grid_->h(0) * grid_->h(0)), 1 / (grid_->h(1) * grid_->h(1)),
+                         1 / (grid_->h(2) * grid_->h(2))};
+  for (std::size_t a = 0; a < 3; ++a) {
+    w_[a].resize(n);
+    for (std::size_t c = 0; c < n; ++c) w_[a][c] = eps_face[a][c] * ih2[a];
+  }
+  diag_.resize(n);
+  scratch_.resize(n);
+  const double* const ex = eps_face[0].data();
+  const double* const ey = eps_face[1].data();
+  const double* const ez = eps_face[2].data();
+  double* const d = diag_.data();
+  // the same sum, in the same order, as the sparse matrix's diagonal (update())
+  grid_->for_each_cell([&](std::size_t c, const Off& up, const Off&) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
+    double s = 0;
+    s += (ex[c] + ex[i + up[0]]) * ih2[0];
+    s += (ey[c] + ey[i + up[1]]) * ih2[1];
+    s += (ez[c] + ez[i + up[2]]) * ih2[2];
+    d[c] = s;
+  });
+}
+
+void PoissonOperator::apply(const double* x, double* y) const {
+  // (-L_eps x)_c = diag_c x_c - sum_a (w_a(c + e_a) x_{c+e_a} + w_a(c) x_{c-e_a})
+  using Off = std::array<std::ptrdiff_t, 3>;
+  const double* const wx = w_[0].data();
+  const double* const wy = w_[1].data();
+  const double* const wz = w_[2].data();
+  const double* const d = diag_.data();
+  grid_->for_each_cell([&](std::size_t c, const Off& up, const Off& down) {
+    const auto i = static_cast<std::ptrdiff_t>(c);
+    y[c] = d[c] * x[c] - (wx[i + up[0]] * x[i + up[0]] + wx[c] * x[i + down[0]]) -
+           (wy[i + up[1]] * x[i + up[1]] + wy[c] * x[i + down[1]]) -
+           (wz[i + up[2]] * x[i + up[2]] + wz[c] * x[i + down[2]]);
+  });
 }
 
 PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, double tolerance, int max_iterations)
@@ -135,7 +176,16 @@ PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, do
   require_in_range("GasParams.pressure_max_iterations", max_iterations, Range::at_least(1), "");
   const std::size_t n = grid_.size();
   pinned_ = pc_ != Preconditioner::Fft;
-  const std::size_t first = pinned_ ? 1 : 0;  // unknowns: cells first..n-1 (cell 0 pinned or not)
+  if (!pinned_) {  // FFT: the full singular system, matrix-free
+    op_ = std::make_unique<PoissonOperator>(&grid_);
+    cg_fft_ = std::make_unique<std::remove_reference_t<decltype(*cg_fft_)>>();
+    cg_fft_->setTolerance(tolerance_);
+    cg_fft_->setMaxIterations(max_iterations_);
+    cg_fft_->preconditioner().set_grid(&grid_);
+    return;
+  }
+  // Jacobi, incomplete Cholesky: the assembled sparse matrix with cell 0 pinned
+  const std::size_t first = 1;  // unknowns: cells 1..n-1
   const auto m = static_cast<Eigen::Index>(n - first);
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(7 * n);
@@ -170,12 +220,6 @@ PressurePoisson::PressurePoisson(const PeriodicGrid& grid, Preconditioner pc, do
     cg_jacobi_->setTolerance(tolerance_);
     cg_jacobi_->setMaxIterations(max_iterations_);
     cg_jacobi_->analyzePattern(a_);
-  } else if (pc_ == Preconditioner::Fft) {
-    cg_fft_ = std::make_unique<std::remove_reference_t<decltype(*cg_fft_)>>();
-    cg_fft_->setTolerance(tolerance_);
-    cg_fft_->setMaxIterations(max_iterations_);
-    cg_fft_->preconditioner().set_grid(&grid_);
-    cg_fft_->analyzePattern(a_);
   } else {
     cg_ic_ = std::make_unique<std::remove_reference_t<decltype(*cg_ic_)>>();
     cg_ic_->setTolerance(tolerance_);
@@ -188,6 +232,11 @@ PressurePoisson::~PressurePoisson() = default;
 
 void PressurePoisson::update(const std::array<std::vector<double>, 3>& eps_face) {
   eps_face_ = eps_face;
+  if (op_) {  // matrix-free: the operator's coefficients, no sparse values to refill
+    op_->set_coefficients(eps_face_);
+    cg_fft_->compute(*op_);
+    return;
+  }
   double* v = a_.valuePtr();
   const double ih2[3] = {1 / (grid_.h(0) * grid_.h(0)), 1 / (grid_.h(1) * grid_.h(1)), 1 / (grid_.h(2) * grid_.h(2))};
   for (std::size_t pos = 0; pos < nz_axis_.size(); ++pos) {
@@ -203,7 +252,6 @@ void PressurePoisson::update(const std::array<std::vector<double>, 3>& eps_face)
     }
   }
   if (cg_jacobi_) cg_jacobi_->factorize(a_);
-  if (cg_fft_) cg_fft_->factorize(a_);
   if (cg_ic_) {
     cg_ic_->factorize(a_);
     if (cg_ic_->preconditioner().info() != Eigen::Success)

@@ -26,8 +26,13 @@
 //     the transforms were Eigen's unsupported kissfft (complex, 3.5x slower per unfiltered gas
 //     step on the Table 3 grid: benchmarks/results/gas_solver.md); the preconditioner is the same
 //     operator, the iterates differ only in round-off. Stop at relative residual
-//     ||b' - A x|| / ||b'|| <= tolerance. The sparsity pattern is built once; update() refills the
-//     values from eps_f and refactors the preconditioner.
+//     ||b' - A x|| / ||b'|| <= tolerance. Jacobi and incomplete Cholesky work on an assembled
+//     sparse matrix (pattern built once; update() refills the values from eps_f and refactors).
+//     The FFT solves are matrix-free (PoissonOperator: the stencil loop applies -L_eps from
+//     eps_f/h^2, vectorised along x; update() only stores the coefficients): up to build d9e9bf5
+//     they used the assembled matrix, whose per-step refill and compressed-column product cost more
+//     than the stencil (benchmarks/results/gas_solver.md); the operator is the same, the iterates
+//     differ in round-off.
 //   Units: phi in the unit of b times m^2 divided by the unit of eps (-); the caller scales.
 #pragma once
 #include <Eigen/IterativeLinearSolvers>
@@ -54,9 +59,52 @@ struct PoissonStats {
   double rhs_scale = 0;          ///< max |b| (unit of b), to judge removed_mean against
 };
 
+class PoissonOperator;
+}  // namespace cohbench::gas
+
+namespace Eigen::internal {
+// The matrix-free operator behaves as a sparse matrix of doubles to Eigen's iterative solvers.
+template <>
+struct traits<cohbench::gas::PoissonOperator> : public traits<SparseMatrix<double>> {};
+}  // namespace Eigen::internal
+
+namespace cohbench::gas {
+
+/// -L_eps applied matrix-free from the face coefficients w_a = eps_f,a / h_a^2 (the FFT-preconditioned
+/// solve: the stencil loop is vectorised along x and nothing is refilled per update, where the
+/// sparse matrix's values had to be rewritten face by face). Usable as the matrix of Eigen's
+/// ConjugateGradient (Eigen's "matrix-free solvers" protocol: rows/cols and a product).
+class PoissonOperator : public Eigen::EigenBase<PoissonOperator> {
+ public:
+  using Scalar = double;
+  using RealScalar = double;
+  using StorageIndex = int;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
+
+  explicit PoissonOperator(const PeriodicGrid* grid) : grid_(grid) {}
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(grid_->size()); }
+  Eigen::Index cols() const { return rows(); }
+  template <typename Rhs>
+  Eigen::Product<PoissonOperator, Rhs, Eigen::AliasFreeProduct> operator*(const Eigen::MatrixBase<Rhs>& x) const {
+    return Eigen::Product<PoissonOperator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
+  }
+  /// Sets w_a = eps_face[a] / h_a^2 and the diagonal sum_a (eps_f,a(c) + eps_f,a(c + e_a)) / h_a^2.
+  void set_coefficients(const std::array<std::vector<double>, 3>& eps_face);
+  /// y = -L_eps x (grid.size() values each; y must not alias x).
+  void apply(const double* x, double* y) const;
+  const std::vector<double>& diagonal() const { return diag_; }
+  std::vector<double>& scratch() const { return scratch_; }  ///< grid.size() values for the product
+
+ private:
+  const PeriodicGrid* grid_;
+  mutable std::vector<double> scratch_;
+  std::array<std::vector<double>, 3> w_;
+  std::vector<double> diag_;
+};
+
 /// Eigen-compatible preconditioner (analyzePattern/factorize/compute/solve/info): the exact FFT
 /// inverse of the constant-coefficient periodic operator, scaled by the mean diagonal of the
-/// matrix it is given. set_grid() must be called before compute().
+/// operator it is given. set_grid() must be called before compute().
 class FftPreconditioner {
  public:
   FftPreconditioner();
@@ -66,18 +114,15 @@ class FftPreconditioner {
   void set_grid(const PeriodicGrid* grid);
   template <typename MatType>
   FftPreconditioner& analyzePattern(const MatType&) { return *this; }
-  template <typename MatType>
-  FftPreconditioner& factorize(const MatType& mat) {
+  FftPreconditioner& factorize(const PoissonOperator& op) {
     double d = 0;
-    for (Eigen::Index j = 0; j < mat.outerSize(); ++j)
-      for (typename MatType::InnerIterator it(mat, j); it; ++it)
-        if (it.index() == j) d += it.value();
-    set_scale(d / static_cast<double>(mat.rows()));
+    for (double v : op.diagonal()) d += v;
+    set_scale(d / static_cast<double>(op.diagonal().size()));
     return *this;
   }
-  template <typename MatType>
-  FftPreconditioner& compute(const MatType& mat) { return factorize(mat); }
-  Eigen::VectorXd solve(const Eigen::VectorXd& r) const;
+  FftPreconditioner& compute(const PoissonOperator& op) { return factorize(op); }
+  /// z = M^-1 r. The result lives in this object until the next call (CG copies it at once).
+  const Eigen::VectorXd& solve(const Eigen::VectorXd& r) const;
   Eigen::ComputationInfo info() const { return Eigen::Success; }
 
  private:
@@ -87,6 +132,7 @@ class FftPreconditioner {
   std::unique_ptr<Fftw> fftw_;
   std::vector<double> inv_eig_;  ///< 1 / (eps_ref mu_m N) on the half spectrum, 0 for the zero mode
   std::vector<double> eig_;      ///< mu_m = sum_a 4 sin^2(pi m_a/n_a)/h_a^2 on the half spectrum
+  mutable Eigen::VectorXd z_;    ///< solve()'s result
   double sum_ih2_ = 0;
 };
 
@@ -124,7 +170,25 @@ class PressurePoisson {
   std::array<std::vector<double>, 3> eps_face_;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>>> cg_jacobi_;
   std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>> cg_ic_;
-  std::unique_ptr<Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper, FftPreconditioner>> cg_fft_;
+  std::unique_ptr<PoissonOperator> op_;  ///< the unpinned FFT solves' matrix-free -L_eps
+  std::unique_ptr<Eigen::ConjugateGradient<PoissonOperator, Eigen::Lower | Eigen::Upper, FftPreconditioner>> cg_fft_;
 };
 
 }  // namespace cohbench::gas
+
+namespace Eigen::internal {
+/// dst += alpha * (-L_eps) rhs, evaluated by the stencil loop (PoissonOperator::apply).
+template <typename Rhs>
+struct generic_product_impl<cohbench::gas::PoissonOperator, Rhs, SparseShape, DenseShape, GemvProduct>
+    : generic_product_impl_base<cohbench::gas::PoissonOperator, Rhs,
+                                generic_product_impl<cohbench::gas::PoissonOperator, Rhs>> {
+  using Scalar = typename Product<cohbench::gas::PoissonOperator, Rhs>::Scalar;
+  template <typename Dest>
+  static void scaleAndAddTo(Dest& dst, const cohbench::gas::PoissonOperator& lhs, const Rhs& rhs, const Scalar& alpha) {
+    const Ref<const VectorXd> x(rhs);  // no copy for a plain vector (CG's x and p)
+    std::vector<double>& y = lhs.scratch();
+    lhs.apply(x.data(), y.data());
+    dst += alpha * Map<const VectorXd>(y.data(), x.size());
+  }
+};
+}  // namespace Eigen::internal

@@ -37,6 +37,9 @@ void declare_riser_keys(Schema& s) {
   s.real("riser.gas_step_fraction", 0.9, "-", Range::open_closed(0.0, 1.0),
          "coupling interval K dt as a fraction of the gas stable step (one gas step per interval)", riser);
   s.choice("riser.gas_scheme", "heun", {"heun", "euler"}, "gas time scheme (src/gas/gas_solver.h)", riser);
+  s.choice("riser.gas_preconditioner", "fft", {"fft", "jacobi", "incomplete_cholesky"},
+           "preconditioner of the gas pressure solve (src/gas/pressure_poisson.h); the results agree to the solver "
+           "tolerance, the cost differs (benchmarks/results/gas_solver.md)", riser);
   s.integer("riser.summary_blocks", 10, Range::closed(2, 1000), "blocks of the DEM riser summary's standard errors", riser);
   // Collision observer of the DEM riser (src/coupling/riser_collisions.h): off by default, it
   // costs a sample every t_c/10. Its definition and defaults are the shear DEM's (shear.* keys).
