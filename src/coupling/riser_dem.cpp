@@ -24,6 +24,45 @@
 namespace cohbench::coupling {
 
 namespace {
+
+/// The per-particle inputs of the external-force hook (each n values; read only).
+struct HookArrays {
+  const double *vx, *vy, *vz, *beta, *ux, *uy, *uz, *cx, *cy, *cz;
+};
+
+// The hook's loops, outside the lambda with restrict-qualified outputs: no output aliases an input
+// (forces, impulses and the coupling arrays are distinct buffers), which lets the compiler vectorise
+// them. Element-wise, so the result is the same in any order. F = beta (u - v) + c, Eq. (29).
+void add_hook_forces(int n, const HookArrays& h, double* __restrict fx, double* __restrict fy,
+                     double* __restrict fz) {
+  const double *__restrict vx = h.vx, *__restrict vy = h.vy, *__restrict vz = h.vz, *__restrict beta = h.beta;
+  const double *__restrict ux = h.ux, *__restrict uy = h.uy, *__restrict uz = h.uz;
+  const double *__restrict cx = h.cx, *__restrict cy = h.cy, *__restrict cz = h.cz;
+  for (int i = 0; i < n; ++i) {
+    fx[i] += beta[i] * (ux[i] - vx[i]) + cx[i];
+    fy[i] += beta[i] * (uy[i] - vy[i]) + cy[i];
+    fz[i] += beta[i] * (uz[i] - vz[i]) + cz[i];
+  }
+}
+
+void add_hook_forces_accumulating(int n, const HookArrays& h, double dt, double* __restrict jx, double* __restrict jy,
+                                  double* __restrict jz, double* __restrict fx, double* __restrict fy,
+                                  double* __restrict fz) {
+  const double *__restrict vx = h.vx, *__restrict vy = h.vy, *__restrict vz = h.vz, *__restrict beta = h.beta;
+  const double *__restrict ux = h.ux, *__restrict uy = h.uy, *__restrict uz = h.uz;
+  const double *__restrict cx = h.cx, *__restrict cy = h.cy, *__restrict cz = h.cz;
+  for (int i = 0; i < n; ++i) {
+    const double dx = beta[i] * (ux[i] - vx[i]);
+    const double dy = beta[i] * (uy[i] - vy[i]);
+    const double dz = beta[i] * (uz[i] - vz[i]);
+    jx[i] += dx * dt;
+    jy[i] += dy * dt;
+    jz[i] += dz * dt;
+    fx[i] += dx + cx[i];
+    fy[i] += dy + cy[i];
+    fz[i] += dz + cz[i];
+  }
+}
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kPi = constants::kPi;
@@ -165,40 +204,12 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
   // The hook: gravity + pressure (constant over an interval) + drag beta (u - v).
   Impl* mp = impl_.get();
   sys_->set_external_force([mp](const dem::DemSystem& s, double* fx, double* fy, double* fz) {
-    const int n = s.size();
-    const double* vx = s.vx().data();
-    const double* vy = s.vy().data();
-    const double* vz = s.vz().data();
-    const double* beta = mp->beta.data();
-    const double* ux = mp->ux.data();
-    const double* uy = mp->uy.data();
-    const double* uz = mp->uz.data();
-    const double* cx = mp->cx.data();
-    const double* cy = mp->cy.data();
-    const double* cz = mp->cz.data();
-    if (mp->accumulate) {  // the drag this evaluation hands to the next kick, into the interval's impulse
-      const double dt = s.dt();
-      double* jx = mp->jx.data();
-      double* jy = mp->jy.data();
-      double* jz = mp->jz.data();
-      for (int i = 0; i < n; ++i) {
-        const double dx = beta[i] * (ux[i] - vx[i]);
-        const double dy = beta[i] * (uy[i] - vy[i]);
-        const double dz = beta[i] * (uz[i] - vz[i]);
-        jx[i] += dx * dt;
-        jy[i] += dy * dt;
-        jz[i] += dz * dt;
-        fx[i] += dx + cx[i];
-        fy[i] += dy + cy[i];
-        fz[i] += dz + cz[i];
-      }
-    } else {
-      for (int i = 0; i < n; ++i) {
-        fx[i] += beta[i] * (ux[i] - vx[i]) + cx[i];
-        fy[i] += beta[i] * (uy[i] - vy[i]) + cy[i];
-        fz[i] += beta[i] * (uz[i] - vz[i]) + cz[i];
-      }
-    }
+    const HookArrays h{s.vx().data(), s.vy().data(), s.vz().data(), mp->beta.data(), mp->ux.data(), mp->uy.data(),
+                       mp->uz.data(), mp->cx.data(), mp->cy.data(), mp->cz.data()};
+    if (mp->accumulate)  // the drag this evaluation hands to the next kick, into the interval's impulse
+      add_hook_forces_accumulating(s.size(), h, s.dt(), mp->jx.data(), mp->jy.data(), mp->jz.data(), fx, fy, fz);
+    else
+      add_hook_forces(s.size(), h, fx, fy, fz);
   });
 }
 
