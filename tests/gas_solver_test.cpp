@@ -57,6 +57,17 @@ RandomFields random_fields(const PeriodicGrid& g, unsigned seed) {
   return f;
 }
 
+/// eps on the faces as the solver forms it: the mean of the two cells (written here from the index
+/// tables, independently of GasSolver's loop).
+FaceField face_means(const PeriodicGrid& g, const std::vector<double>& eps) {
+  FaceField ef;
+  for (int a = 0; a < 3; ++a) {
+    ef[static_cast<std::size_t>(a)].resize(g.size());
+    for (std::size_t c = 0; c < g.size(); ++c) ef[static_cast<std::size_t>(a)][c] = 0.5 * (eps[c] + eps[g.minus(c, a)]);
+  }
+  return ef;
+}
+
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
@@ -101,12 +112,7 @@ TEST(GasPoisson, MatrixFreeOperatorIsTheAssembledStencil) {
   // independently from the index tables) on a random field
   const PeriodicGrid g(small_grid());
   const RandomFields rf = random_fields(g, 8);
-  FaceField ef;
-  for (int a = 0; a < 3; ++a) {
-    ef[static_cast<std::size_t>(a)].resize(g.size());
-    for (std::size_t c = 0; c < g.size(); ++c)
-      ef[static_cast<std::size_t>(a)][c] = 0.5 * (rf.eps[c] + rf.eps[g.minus(c, a)]);
-  }
+  const FaceField ef = face_means(g, rf.eps);
   PressurePoisson pp(g, Preconditioner::Fft, 1e-12, 1000);
   pp.update(ef);
   PoissonOperator op(&g);
@@ -177,15 +183,20 @@ TEST(GasGrid, PeriodicInterpolationIsContinuousAcrossEveryFace) {
   }
 }
 
+TEST(GasPoisson, SolveBeforeUpdateIsRefusedWithAClearMessage) {
+  const PeriodicGrid g(small_grid());
+  for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::Fft}) {
+    PressurePoisson pp(g, pc, 1e-10, 100);
+    std::vector<double> b(g.size(), 0.0), phi(g.size(), 0.0);
+    const std::string m = message_of([&] { pp.solve(b, phi); });
+    EXPECT_NE(m.find("update(eps_face) first"), std::string::npos) << to_string(pc) << ": " << m;
+  }
+}
+
 TEST(GasPoisson, SolvesTheSingularPeriodicProblemWithZeroMean) {
   const PeriodicGrid g(small_grid());
   const RandomFields rf = random_fields(g, 3);
-  FaceField ef;
-  for (int a = 0; a < 3; ++a) {
-    ef[static_cast<std::size_t>(a)].resize(g.size());
-    for (std::size_t c = 0; c < g.size(); ++c)
-      ef[static_cast<std::size_t>(a)][c] = 0.5 * (rf.eps[c] + rf.eps[g.minus(c, a)]);
-  }
+  const FaceField ef = face_means(g, rf.eps);
   std::vector<double> b = rf.rate;  // zero-mean right-hand side
   for (Preconditioner pc : {Preconditioner::Jacobi, Preconditioner::IncompleteCholesky, Preconditioner::Fft}) {
     PressurePoisson pp(g, pc, 1e-12, 1000);

@@ -30,24 +30,13 @@ struct HookArrays {
   const double *vx, *vy, *vz, *beta, *ux, *uy, *uz, *cx, *cy, *cz;
 };
 
-// The hook's loops, outside the lambda with restrict-qualified outputs: no output aliases an input
+// The hook's loop, outside the lambda with restrict-qualified arrays: no output aliases an input
 // (forces, impulses and the coupling arrays are distinct buffers), which lets the compiler vectorise
-// them. Element-wise, so the result is the same in any order. F = beta (u - v) + c, Eq. (29).
-void add_hook_forces(int n, const HookArrays& h, double* __restrict fx, double* __restrict fy,
-                     double* __restrict fz) {
-  const double *__restrict vx = h.vx, *__restrict vy = h.vy, *__restrict vz = h.vz, *__restrict beta = h.beta;
-  const double *__restrict ux = h.ux, *__restrict uy = h.uy, *__restrict uz = h.uz;
-  const double *__restrict cx = h.cx, *__restrict cy = h.cy, *__restrict cz = h.cz;
-  for (int i = 0; i < n; ++i) {
-    fx[i] += beta[i] * (ux[i] - vx[i]) + cx[i];
-    fy[i] += beta[i] * (uy[i] - vy[i]) + cy[i];
-    fz[i] += beta[i] * (uz[i] - vz[i]) + cz[i];
-  }
-}
-
-void add_hook_forces_accumulating(int n, const HookArrays& h, double dt, double* __restrict jx, double* __restrict jy,
-                                  double* __restrict jz, double* __restrict fx, double* __restrict fy,
-                                  double* __restrict fz) {
+// it. Element-wise, so the result is the same in any order. F = beta (u - v) + c, Eq. (29) [N];
+// with Accumulate, also j += beta (u - v) dt [N s], the drag impulse of the interval.
+template <bool Accumulate>
+void add_hook_forces(int n, const HookArrays& h, double dt_s, double* __restrict jx, double* __restrict jy,
+                     double* __restrict jz, double* __restrict fx, double* __restrict fy, double* __restrict fz) {
   const double *__restrict vx = h.vx, *__restrict vy = h.vy, *__restrict vz = h.vz, *__restrict beta = h.beta;
   const double *__restrict ux = h.ux, *__restrict uy = h.uy, *__restrict uz = h.uz;
   const double *__restrict cx = h.cx, *__restrict cy = h.cy, *__restrict cz = h.cz;
@@ -55,14 +44,17 @@ void add_hook_forces_accumulating(int n, const HookArrays& h, double dt, double*
     const double dx = beta[i] * (ux[i] - vx[i]);
     const double dy = beta[i] * (uy[i] - vy[i]);
     const double dz = beta[i] * (uz[i] - vz[i]);
-    jx[i] += dx * dt;
-    jy[i] += dy * dt;
-    jz[i] += dz * dt;
+    if constexpr (Accumulate) {
+      jx[i] += dx * dt_s;
+      jy[i] += dy * dt_s;
+      jz[i] += dz * dt_s;
+    }
     fx[i] += dx + cx[i];
     fy[i] += dy + cy[i];
     fz[i] += dz + cz[i];
   }
 }
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kPi = constants::kPi;
@@ -207,9 +199,9 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
     const HookArrays h{s.vx().data(), s.vy().data(), s.vz().data(), mp->beta.data(), mp->ux.data(), mp->uy.data(),
                        mp->uz.data(), mp->cx.data(), mp->cy.data(), mp->cz.data()};
     if (mp->accumulate)  // the drag this evaluation hands to the next kick, into the interval's impulse
-      add_hook_forces_accumulating(s.size(), h, s.dt(), mp->jx.data(), mp->jy.data(), mp->jz.data(), fx, fy, fz);
+      add_hook_forces<true>(s.size(), h, s.dt(), mp->jx.data(), mp->jy.data(), mp->jz.data(), fx, fy, fz);
     else
-      add_hook_forces(s.size(), h, fx, fy, fz);
+      add_hook_forces<false>(s.size(), h, 0.0, nullptr, nullptr, nullptr, fx, fy, fz);
   });
 }
 

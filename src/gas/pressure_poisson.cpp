@@ -276,6 +276,8 @@ void PressurePoisson::apply(const std::vector<double>& x, std::vector<double>& y
 
 PoissonStats PressurePoisson::solve(const std::vector<double>& b, std::vector<double>& phi) {
   const std::size_t n = grid_.size();
+  if (eps_face_[0].size() != n)
+    throw InvalidParameter("PressurePoisson::solve: no face coefficients yet; call update(eps_face) first");
   PoissonStats st;
   double mean = 0, scale = 0;
   for (double x : b) {
