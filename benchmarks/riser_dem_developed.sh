@@ -8,7 +8,7 @@
 # their ratios are taken in the same minutes of a shared machine.
 # Usage: benchmarks/riser_dem_developed.sh RUN_DIR CLI [CLI ...] ; env SEGMENT (default 0.004 s),
 # REPEATS (default 2), RISER_KEYS (e.g. 'gas_scheme="euler"': keys of the checkpoint's [riser] table
-# changed for the segment, ';'-separated; default none). RUN_DIR: a finished `riser-dem` run (its checkpoint.json; e.g.
+# changed for the segment, ';'-separated, added to [riser] when the checkpoint predates them; default none). RUN_DIR: a finished `riser-dem` run (its checkpoint.json; e.g.
 # `cohbench riser-dem --eps-s 0.0075 --duration 0.15 --out RUN_DIR`). The CLIs must read that
 # checkpoint's format. Results: benchmarks/results/riser_dem.md.
 set -eu
@@ -32,6 +32,8 @@ t = re.sub(r"^averaging_start = .*$", "averaging_start = %r" % d, t, flags=re.M)
 for kv in filter(None, sys.argv[4].split(";")):  # RISER_KEYS: riser.* keys changed for the segment
     k, v = kv.split("=", 1)
     t, n = re.subn(r"^%s = .*$" % re.escape(k), "%s = %s" % (k, v), t, flags=re.M)
+    if n == 0 and re.search(r"^\[riser\]$", t, re.M):  # a key newer than the checkpoint: add it
+        t, n = re.subn(r"^\[riser\]$", "[riser]\n%s = %s" % (k, v), t, count=1, flags=re.M)
     if n != 1:
         sys.exit("RISER_KEYS: key %s is not in the checkpoint's scene" % k)
 j["scene_toml"] = t

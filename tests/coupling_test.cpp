@@ -40,6 +40,16 @@ Cloud cloud(std::size_t n, const gas::PeriodicGrid& g, unsigned seed) {
   return c;
 }
 
+// The riser scene in a box of 8 x 16 x 8 cells of 2 d_1 at eps_s = 0.02, cohesion off.
+scene::Scene small_noncohesive_riser() {
+  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
+  sc.set("riser.width", 8 * 128e-6);
+  sc.set("riser.height", 16 * 128e-6);
+  sc.set("riser.solids_fraction", 0.02);
+  sc.set("cohesion.enabled", false);
+  return sc;
+}
+
 }  // namespace
 
 TEST(GridFilter, RowsAndColumnsSumToOneAndItIsSymmetric) {
@@ -254,11 +264,7 @@ TEST(RiserDem, HomogeneousSlipSolvesItsForceBalanceAtAnyFraction) {
 }
 
 TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {
-  scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
-  sc.set("riser.width", 8 * 128e-6);
-  sc.set("riser.height", 16 * 128e-6);
-  sc.set("riser.solids_fraction", 0.02);
-  sc.set("cohesion.enabled", false);
+  scene::Scene sc = small_noncohesive_riser();
   const auto spec = riser_dem_spec(sc, 0);
   dem::InitialState init;
   init.particles = spec.particles;
@@ -321,6 +327,87 @@ TEST(RiserDem, SampleStructureAndFluxesHaveTheirKnownValues) {
   EXPECT_EQ(s.flux_above, 0.0);
   EXPECT_NEAR(s.flux_all, j_all, 1e-14 * std::abs(j_all));
   EXPECT_NEAR(s.flux[0], j_all, 1e-14 * std::abs(j_all));
+}
+
+// The gas step of the riser (riser_dem.h, docs/theory-riser-dem.md "The gas step"): K follows
+// the limits the previous sample reports, riser.gas_viscous_safety scales the viscous limit, and
+// the sampled drag rate of a lone frozen particle is its App. A coefficient deposited on the grid.
+TEST(RiserDem, GasStepFollowsItsLimitsAndKeysAndTheDragRateIsTheDepositedCoefficient) {
+  scene::Scene sc = small_noncohesive_riser();
+  const auto spec = riser_dem_spec(sc, 0);
+  EXPECT_EQ(spec.gas.cfl, 0.5);
+  EXPECT_EQ(spec.gas.viscous_safety, 0.5);
+  dem::InitialState init;
+  init.particles = spec.particles;
+  init.random_velocity_m_s = 0.0;
+  RiserDem r(spec, dem::random_particles(spec.dem, init, 7));
+  const double dt = r.system().dt();
+  const auto s0 = r.sample();
+  EXPECT_TRUE(std::isnan(s0.gas_dt_s));  // no gas step yet
+  EXPECT_TRUE(std::isinf(s0.gas_dt_advective_s));  // gas at rest: the viscous limit alone
+  for (int k = 0; k < 5; ++k) r.advance();
+  const auto s1 = r.sample();
+  EXPECT_EQ(s1.gas_dt_s, s1.dem_steps_per_gas_step * dt);
+  const double next = std::min({s1.gas_dt_advective_s, s1.gas_dt_viscous_s, s1.gas_dt_central_s});
+  EXPECT_EQ(next, r.gas().stable_dt());
+  r.advance();
+  EXPECT_EQ(r.sample().dem_steps_per_gas_step, static_cast<int>(std::floor(spec.gas_step_fraction * next / dt)));
+  EXPECT_GT(s1.gas_drag_rate_max_1_s, 0.0);
+  // twice the viscous safety: twice the viscous limit (the one that binds at rest)
+  sc.set("riser.gas_viscous_safety", 1.0);
+  sc.set("riser.gas_cfl", 1.0);
+  const auto fast = riser_dem_spec(sc, 0);
+  EXPECT_EQ(fast.gas.cfl, 1.0);
+  RiserDem q(fast, dem::random_particles(fast.dem, init, 7));
+  EXPECT_NEAR(q.sample().gas_dt_viscous_s, 2.0 * s0.gas_dt_viscous_s, 1e-15 * s0.gas_dt_viscous_s);
+  EXPECT_THROW(sc.set("riser.gas_viscous_safety", 0.0), InvalidParameter);
+  EXPECT_THROW(sc.set("riser.gas_cfl", 1.5), InvalidParameter);
+  sc.set("riser.gas_viscous_safety", 0.5);
+
+  // a lone frozen particle in a uniform upflow U: beta = 3 pi mu d F(0, Re(U)) (App. A, phi = 0:
+  // its own volume is removed), deposited with the transfer kernel, over rho_g eps_g, at its peak
+  sc.set("riser.gas_cfl", 0.5);
+  sc.set("riser.frozen_particles", true);
+  const auto lone = riser_dem_spec(sc, 1);
+  dem::Particle p;
+  p.radius_m = 0.5 * lone.diameter_m;
+  p.mass_kg = lone.density_kg_m3 * std::numbers::pi / 6 * std::pow(lone.diameter_m, 3);
+  p.position_m = {3.3 * 128e-6, 7.6 * 128e-6, 4.1 * 128e-6};
+  RiserDem one(lone, {p});
+  const double U = 0.2;
+  one.set_uniform_gas_velocity({0.0, U, 0.0});
+  one.advance();
+  const double mu = lone.gas.viscosity, rho = lone.gas.density, d = lone.diameter_m;
+  const double F = kinetic::bso_drag(0.0, kinetic::bso_reynolds(rho, mu, 0.0, U, d)).F;
+  const double beta = kinetic::bso_particle_drag_coefficient(mu, 0.0, d, F);
+  EXPECT_NEAR(beta, 3 * std::numbers::pi * mu * d * F, 1e-12 * beta);
+  Transfer t(one.gas().grid(), lone.filter_width_m);
+  t.set_positions(&p.position_m[0], &p.position_m[1], &p.position_m[2], 1);
+  std::vector<double> b;
+  t.deposit({beta}, b);
+  double lam = 0.0;
+  for (std::size_t c = 0; c < b.size(); ++c) lam = std::max(lam, b[c] / (rho * one.gas().eps()[c]));
+  const auto s = one.sample();
+  // 1e-6: removing the particle's own volume leaves phi ~ 1e-16 of round-off, which App. A's dilute
+  // F feels through its sqrt(phi) term at the 1e-8 level
+  EXPECT_NEAR(s.gas_drag_rate_max_1_s, lam, 1e-6 * lam);
+  // riser.gas_drag_courant = c: K dt <= c / lambda_max, lambda_max from the coefficients gathered
+  // at the interval's start (the particle is frozen: the same lambda as sampled above)
+  EXPECT_THROW(sc.set("riser.gas_drag_courant", 1.5), InvalidParameter);
+  sc.set("riser.gas_drag_courant", 0.001);
+  const auto limited = riser_dem_spec(sc, 1);
+  EXPECT_EQ(limited.gas_drag_courant, 0.001);
+  RiserDem two(limited, {p});
+  two.set_uniform_gas_velocity({0.0, U, 0.0});
+  const double stable = two.gas().stable_dt(), dt1 = two.system().dt();
+  ASSERT_LT(0.001 / lam, limited.gas_step_fraction * stable);  // the drag limit binds
+  two.advance();
+  EXPECT_EQ(two.sample().dem_steps_per_gas_step, static_cast<int>(std::floor(0.001 / lam / dt1)));
+  EXPECT_LE(two.sample().gas_drag_rate_max_1_s * two.sample().gas_dt_s, 0.001 * (1 + 1e-6));
+  // the order of magnitude by hand: beta over the gas mass of the filter volume (2 pi)^(3/2) sigma^3
+  const double sig2 = lone.filter_width_m * lone.filter_width_m + 128e-6 * 128e-6 / 4;
+  EXPECT_NEAR(s.gas_drag_rate_max_1_s, beta / (rho * std::pow(2 * std::numbers::pi * sig2, 1.5)),
+              0.1 * s.gas_drag_rate_max_1_s);
 }
 
 // ---- the riser's collision observer (riser_collisions.h) -----------------------------------

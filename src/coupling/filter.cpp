@@ -1,6 +1,7 @@
 // cohbench coupling — cloud-in-cell + Gaussian transfer (see filter.h for the model card).
 #include "coupling/filter.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/validate.h"
@@ -36,6 +37,7 @@ GridFilter::GridFilter(const gas::PeriodicGrid& grid, double sigma_m) : grid_(&g
       for (int q = 0; q < n; ++q) c2[static_cast<std::size_t>((p + q) % n)] += c[static_cast<std::size_t>(p)] * c[static_cast<std::size_t>(q)];
     for (int m = 0; m < n; ++m)  // the nonzero circulant offsets (all of them when the kernel wraps the box)
       if (c[static_cast<std::size_t>(m)] != 0.0) nz_[static_cast<std::size_t>(a)].emplace_back(m, c[static_cast<std::size_t>(m)]);
+    for (const auto& [m, cm] : nz_[static_cast<std::size_t>(a)]) coef_[static_cast<std::size_t>(a)].push_back(cm);
   }
 }
 
@@ -59,48 +61,74 @@ double GridFilter::symbol(int axis, double k) const {
   return s;
 }
 
+namespace {
+// dst[l] = (((0 + c_0 s_0[l]) + c_1 s_1[l]) + ...) + c_{nt-1} s_{nt-1}[l] for l < len: for every
+// output the same additions in the same order as adding one tap at a time over the whole of dst,
+// with the taps taken four per pass, so that dst is read and written a quarter as often (the loop
+// is memory-bound). dst must not overlap a source.
+void sum_taps(double* __restrict dst, const double* const* src, const double* c, std::size_t nt, std::size_t len) {
+  for (std::size_t l = 0; l < len; ++l) dst[l] = 0.0;
+  std::size_t t = 0;
+  for (; t + 4 <= nt; t += 4) {
+    const double *__restrict s0 = src[t], *__restrict s1 = src[t + 1], *__restrict s2 = src[t + 2],
+                 *__restrict s3 = src[t + 3];
+    const double c0 = c[t], c1 = c[t + 1], c2 = c[t + 2], c3 = c[t + 3];
+    for (std::size_t l = 0; l < len; ++l) {
+      double v = dst[l];
+      v += c0 * s0[l];
+      v += c1 * s1[l];
+      v += c2 * s2[l];
+      v += c3 * s3[l];
+      dst[l] = v;
+    }
+  }
+  for (; t < nt; ++t) {
+    const double* __restrict s0 = src[t];
+    const double c0 = c[t];
+    for (std::size_t l = 0; l < len; ++l) dst[l] += c0 * s0[l];
+  }
+}
+}  // namespace
+
 void GridFilter::apply(std::vector<double>& f) const {
   if (sigma_ == 0.0) return;
-  // out(i) = sum over the circulant's nonzero offsets m, in their stored order, of c_m f(i + m mod n):
-  // the loops run over i innermost (contiguous, so the compiler vectorises them) and every output
-  // is the same sequence of additions in every layout, so the result does not depend on how the
-  // loops are arranged.
+  // out(i) = sum over the circulant's nonzero offsets m, in their stored order, of c_m f(i + m mod n),
+  // one axis after the other. Every output is that sequence of additions whatever the loop layout
+  // (sum_taps), so the result does not depend on it. The periodic wrap of x and y is taken by a
+  // halo copy (the line or the x-y slab twice over: index i + m < 2n needs no test), which makes
+  // the inner loops run over whole lines or slabs; z takes whole planes.
   const int n[3] = {grid_->n(0), grid_->n(1), grid_->n(2)};
   const std::size_t total = grid_->size();
   out_.resize(total);
-  double* dst_all = out_.data();
-  // x: lines of nx contiguous values; the offset m splits each line into i < nx - m and the wrap
-  {
-    const int na = n[0];
-    for (std::size_t base = 0; base < total; base += static_cast<std::size_t>(na)) {
-      const double* src = f.data() + base;
-      double* dst = dst_all + base;
-      for (int i = 0; i < na; ++i) dst[i] = 0.0;
-      for (const auto& [m, cm] : nz_[0]) {
-        const int split = na - m;
-        for (int i = 0; i < split; ++i) dst[i] += cm * src[i + m];
-        for (int i = split; i < na; ++i) dst[i] += cm * src[i + m - na];
+  const std::size_t nx = static_cast<std::size_t>(n[0]), slab = nx * static_cast<std::size_t>(n[1]);
+  halo_.resize(2 * slab);
+  for (int a = 0; a < 3; ++a) {
+    const auto& taps = nz_[static_cast<std::size_t>(a)];
+    const auto& coef = coef_[static_cast<std::size_t>(a)];
+    src_.resize(taps.size());
+    const double* in = f.data();
+    double* out = out_.data();
+    double* halo = halo_.data();
+    if (a < 2) {
+      // x: lines of nx values; y: slabs of nx * ny values, the taps shifted by whole lines
+      const std::size_t len = a == 0 ? nx : slab, shift = a == 0 ? 1 : nx;
+      for (std::size_t base = 0; base < total; base += len) {
+        std::copy(in + base, in + base + len, halo);
+        std::copy(in + base, in + base + len, halo + len);
+        for (std::size_t t = 0; t < taps.size(); ++t) src_[t] = halo + static_cast<std::size_t>(taps[t].first) * shift;
+        sum_taps(out + base, src_.data(), coef.data(), taps.size(), len);
+      }
+    } else {
+      const int nz = n[2];
+      for (int i = 0; i < nz; ++i) {
+        for (std::size_t t = 0; t < taps.size(); ++t) {
+          int k = i + taps[t].first;
+          if (k >= nz) k -= nz;
+          src_[t] = in + static_cast<std::size_t>(k) * slab;
+        }
+        sum_taps(out + static_cast<std::size_t>(i) * slab, src_.data(), coef.data(), taps.size(), slab);
       }
     }
-    f.swap(out_);
-  }
-  // y and z: each output plane of `stride` values (the axes below) is a sum of whole input planes
-  for (int a = 1; a < 3; ++a) {
-    const int na = n[a];
-    const std::size_t stride = a == 1 ? static_cast<std::size_t>(n[0]) : static_cast<std::size_t>(n[0]) * n[1];
-    const std::size_t block = stride * static_cast<std::size_t>(na);
-    dst_all = out_.data();
-    for (std::size_t base = 0; base < total; base += block)
-      for (int i = 0; i < na; ++i) {
-        double* dst = dst_all + base + static_cast<std::size_t>(i) * stride;
-        for (std::size_t l = 0; l < stride; ++l) dst[l] = 0.0;
-        for (const auto& [m, cm] : nz_[static_cast<std::size_t>(a)]) {
-          int k = i + m;
-          if (k >= na) k -= na;
-          const double* src = f.data() + base + static_cast<std::size_t>(k) * stride;
-          for (std::size_t l = 0; l < stride; ++l) dst[l] += cm * src[l];
-        }
-      }
     f.swap(out_);
   }
 }

@@ -62,7 +62,10 @@ class GridFilter {
   std::array<std::vector<double>, 3> w_;  // w_[a][m], m = 0..M (symmetric)
   std::array<std::vector<double>, 3> circ_, circ2_;  // circ_[a][m], m = 0..n_a-1; circ2_ = circ_ * circ_
   std::array<std::vector<std::pair<int, double>>, 3> nz_;  // nonzero (offset, weight) of circ_
+  std::array<std::vector<double>, 3> coef_;  // the weights of nz_, in its order
   mutable std::vector<double> out_;  // the pass's output, swapped with the field
+  mutable std::vector<double> halo_;  // a line or x-y slab, twice over (apply's periodic wrap)
+  mutable std::vector<const double*> src_;  // the taps' source pointers of one pass
 };
 
 /// The per-particle stencils of one configuration and the transfer operators built on them.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -89,6 +90,7 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
   p.output_interval_s = s.real("riser.output_interval");
   p.checkpoint_interval_s = s.real("riser.checkpoint_interval");
   p.gas_step_fraction = s.real("riser.gas_step_fraction");
+  p.gas_drag_courant = s.real("riser.gas_drag_courant");
   p.sizes = static_cast<int>(s.integer("closures.sizes"));
   p.summary_blocks = static_cast<int>(s.integer("riser.summary_blocks"));
   p.grid = gas::grid_for_box(p.box_m, s.real("riser.grid_ratio") * p.diameter_m);
@@ -98,6 +100,8 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
   p.gas.gravity = {0.0, -p.gravity_m_s2, 0.0};
   p.gas.scheme = gas::time_scheme_from_string(s.choice("riser.gas_scheme"));
   p.gas.preconditioner = gas::preconditioner_from_string(s.choice("riser.gas_preconditioner"));
+  p.gas.cfl = s.real("riser.gas_cfl");
+  p.gas.viscous_safety = s.real("riser.gas_viscous_safety");
   // the balancing mean gradient: G = -(rho_g V_g + M_s) |g| / V in y (Sec. 2.2.1)
   const double vs = p.particles * vp;
   const double ms = p.density_kg_m3 * vs;
@@ -308,11 +312,16 @@ void RiserDem::advance() {
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   const double dt = sys_->dt();
-  // K DEM steps per gas step, K dt <= fraction * the gas stable step
-  const double dt_gas = spec_.gas_step_fraction * gas_.stable_dt();
+  gather();
+  // K DEM steps per gas step, K dt <= fraction * the gas stable step and, if asked, K dt <= the
+  // drag Courant number / lambda_max of the coefficients just gathered (at the interval's start)
+  double dt_gas = spec_.gas_step_fraction * gas_.stable_dt();
+  if (spec_.gas_drag_courant > 0.0) {
+    const double lam = drag_rate_max();
+    if (lam > 0.0) dt_gas = std::min(dt_gas, spec_.gas_drag_courant / lam);
+  }
   const int k = std::max(1, static_cast<int>(std::floor(dt_gas / dt)));
   const double dt_c = k * dt;
-  gather();
   const double scale = m.dt_prev > 0.0 ? m.dt_prev / dt_c : 0.0;
   const auto& G = spec_.gas.mean_pressure_gradient;
   const double g = spec_.gravity_m_s2;
@@ -557,7 +566,26 @@ RiserSample RiserDem::sample() const {
     s.drag_power += m.beta[i] * (sx * sx + sy * sy + sz * sz);
   }
   s.dem_steps_per_gas_step = m.k_last;
+  // the gas step and its limits
+  const auto lim = gas_.stable_steps();
+  s.gas_dt_advective_s = lim.advective, s.gas_dt_viscous_s = lim.viscous, s.gas_dt_central_s = lim.central_advection;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.gas_dt_s = m.k_last > 0 ? m.dt_last : nan;
+  // the drag coefficients of the last interval deposited with the stencils of its end (finish())
+  s.gas_drag_rate_max_1_s = m.k_last > 0 ? drag_rate_max() : nan;
   return s;
+}
+
+double RiserDem::drag_rate_max() const {
+  const auto& m = *impl_;
+  const std::size_t n = static_cast<std::size_t>(sys_->size());
+  if (m.beta.size() != n || m.transfer.particles() != n) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> b;
+  m.transfer.deposit(m.beta, b);  // [kg/(m^3 s)]
+  const auto& eps = gas_.eps();
+  double lam = 0.0;
+  for (std::size_t c = 0; c < b.size(); ++c) lam = std::max(lam, b[c] / (spec_.gas.density * eps[c]));
+  return lam;
 }
 
 Json RiserDem::state() const {

@@ -15,7 +15,8 @@
 //     riser.grid_ratio d_1), driven by G, with eps_g = 1 - (deposited solids fraction) and the
 //     drag reaction deposited as its momentum source.
 //   Coupling (filter.h, self_response.h; docs/theory-riser-dem.md): one gas step per coupling
-//     interval of K DEM steps, K dt <= the gas stable step. At the start of an interval the gas
+//     interval of K DEM steps, K dt <= the gas stable step (and, with riser.gas_drag_courant > 0,
+//     K dt lambda_max <= that number, lambda_max the largest drag relaxation rate of the gas). At the start of an interval the gas
 //     velocity, pressure gradient and solids fraction are gathered at the particles with the
 //     filtered kernel and frozen for the interval; the drag coefficient beta_i is evaluated once
 //     per interval, the drag force beta_i (u_i - v_i) every DEM step. The particle's own steady
@@ -78,6 +79,7 @@ struct RiserDemSpec {
   double output_interval_s = 1e-3;
   double checkpoint_interval_s = 0.05;
   double gas_step_fraction = 0.9;     ///< K dt <= this * the gas stable step
+  double gas_drag_courant = 0.0;      ///< K dt <= this / lambda_max (the drag Courant limit); 0 = none
   int sizes = 5;                      ///< S
   int summary_blocks = 10;
   gas::GridSpec grid;
@@ -116,6 +118,14 @@ struct RiserSample {
   double kinetic_energy_solids = 0, kinetic_energy_gas = 0;  ///< computed frame [J]
   double drag_power = 0;                    ///< sum beta |u_i - v|^2 [W] (dissipated by drag)
   int dem_steps_per_gas_step = 0;
+  // The gas step (docs/theory-riser-dem.md, "The gas step"): the last one taken and the limits of
+  // the next (gas::StableSteps; infinite where a limit does not apply), and the largest drag
+  // relaxation rate of the gas, max over cells of B_c / (rho_g eps_g,c) with B = G T^T beta / V_cell
+  // the deposited drag coefficients [kg/(m^3 s)] (what the explicit drag source does to the gas
+  // velocity per second; times gas_dt_s it is the step's drag Courant number). NaN before a step.
+  double gas_dt_s = 0;
+  double gas_dt_advective_s = 0, gas_dt_viscous_s = 0, gas_dt_central_s = 0;
+  double gas_drag_rate_max_1_s = 0;
 };
 
 /// The coupled system: a DEM engine (rectangular periodic box, rate 0) plus the gas.
@@ -162,6 +172,9 @@ class RiserDem {
  private:
   void gather();    // start of an interval: per-particle u_i, beta_i, constant forces
   void finish(double dt_c);  // end: deposit and one gas step
+  /// lambda_max = max over cells of B_c / (rho_g eps_g,c) [1/s], B = G T^T beta / V_cell deposited
+  /// with the transfer's current stencils; NaN when beta or the stencils are not set.
+  double drag_rate_max() const;
 
   RiserDemSpec spec_;
   std::unique_ptr<dem::DemSystem> sys_;

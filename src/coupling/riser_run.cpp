@@ -31,6 +31,14 @@ struct Series {
   std::vector<RiserSample> rows;
 };
 
+// JSON has no infinity: a limit that does not apply is stored as the string "inf" (and NaN as
+// null), so that a resumed run's rows are those of the uninterrupted one.
+Json extended_number(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
 Json sample_json(const RiserSample& s) {
   Json j;
   j["t"] = s.t_s;
@@ -44,6 +52,9 @@ Json sample_json(const RiserSample& s) {
   j["gas_mass_error"] = s.gas_mass_error;
   j["ke_s"] = s.kinetic_energy_solids, j["ke_g"] = s.kinetic_energy_gas, j["drag_power"] = s.drag_power;
   j["k"] = s.dem_steps_per_gas_step;
+  j["gas_dt"] = extended_number(s.gas_dt_s), j["gas_dt_adv"] = extended_number(s.gas_dt_advective_s);
+  j["gas_dt_visc"] = extended_number(s.gas_dt_viscous_s), j["gas_dt_cd"] = extended_number(s.gas_dt_central_s);
+  j["gas_drag_rate"] = extended_number(s.gas_drag_rate_max_1_s);
   return j;
 }
 RiserSample sample_from_json(const Json& j) {
@@ -74,6 +85,20 @@ RiserSample sample_from_json(const Json& j) {
   s.kinetic_energy_gas = j.at("ke_g").get<double>();
   s.drag_power = j.at("drag_power").get<double>();
   s.dem_steps_per_gas_step = j.at("k").get<int>();
+  // extended_number's encoding; absent in older checkpoints: NaN
+  auto ext = [&](const char* key) {
+    if (j.contains(key) && j.at(key).is_string()) {
+      const auto v = j.at(key).get<std::string>();
+      if (v == "inf" || v == "-inf") return v == "inf" ? std::numeric_limits<double>::infinity()
+                                                       : -std::numeric_limits<double>::infinity();
+    }
+    return num(key);
+  };
+  s.gas_dt_s = ext("gas_dt");
+  s.gas_dt_advective_s = ext("gas_dt_adv");
+  s.gas_dt_viscous_s = ext("gas_dt_visc");
+  s.gas_dt_central_s = ext("gas_dt_cd");
+  s.gas_drag_rate_max_1_s = ext("gas_drag_rate");
   return s;
 }
 
@@ -97,7 +122,8 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
   for (int i = 1; i <= S; ++i) o << ",slip_" << i << "_m_s";
   o << ",u_gas_computed_m_s,theta_x_m2_s2,theta_y_m2_s2,theta_z_m2_s2,momentum_total_y_kg_m_s,momentum_balance,"
        "gas_mass_error,ke_solids_J,ke_gas_J,drag_power_W,dem_steps_per_gas_step,J_above_S_kg_m2_s,J_all_kg_m2_s,"
-       "dispersion_index,axial_rms_over_poisson,theta_global_m2_s2,theta_local_m2_s2\n";
+       "dispersion_index,axial_rms_over_poisson,theta_global_m2_s2,theta_local_m2_s2,gas_dt_s,gas_dt_advective_s,"
+       "gas_dt_viscous_s,gas_dt_central_advection_s,gas_drag_rate_max_1_s\n";
   for (const auto& r : rows) {
     o << fmt(r.t_s);
     for (double v : r.phi) o << ',' << fmt(v);
@@ -112,7 +138,8 @@ std::string timeseries_csv(const std::vector<RiserSample>& rows, int S, const st
       << fmt(r.kinetic_energy_solids) << ',' << fmt(r.kinetic_energy_gas) << ',' << fmt(r.drag_power) << ','
       << r.dem_steps_per_gas_step << ',' << fmt(r.flux_above) << ',' << fmt(r.flux_all)
       << ',' << fmt(r.dispersion_index) << ',' << fmt(r.axial_rms_over_poisson) << ',' << fmt(r.theta_global) << ','
-      << fmt(r.theta_local) << "\n";
+      << fmt(r.theta_local) << ',' << fmt(r.gas_dt_s) << ',' << fmt(r.gas_dt_advective_s) << ','
+      << fmt(r.gas_dt_viscous_s) << ',' << fmt(r.gas_dt_central_s) << ',' << fmt(r.gas_drag_rate_max_1_s) << "\n";
   }
   return o.str();
 }
@@ -454,6 +481,19 @@ class RiserRun {
         riser_->gas_steps() > 0 ? static_cast<double>(riser_->pressure_iterations()) / riser_->gas_steps() : 0.0;
     s["pressure_iterations_max"] = riser_->max_pressure_iterations();
     s["gas_steps"] = riser_->gas_steps();
+    {
+      // the gas step over the whole series (docs/theory-riser-dem.md, "The gas step"): its mean,
+      // and the largest drag Courant number lambda_max dt_gas of the samples
+      double dts = 0.0, lam_dt = 0.0;
+      int nd = 0;
+      for (const auto& r : series_.rows) {
+        if (std::isfinite(r.gas_dt_s)) dts += r.gas_dt_s, ++nd;
+        if (std::isfinite(r.gas_dt_s) && std::isfinite(r.gas_drag_rate_max_1_s))
+          lam_dt = std::max(lam_dt, r.gas_drag_rate_max_1_s * r.gas_dt_s);
+      }
+      s["gas_dt_mean_s"] = nd > 0 ? dts / nd : 0.0;
+      s["gas_drag_courant_max"] = lam_dt;
+    }
     const auto c = cost_total();  // the whole run, over its resumed segments
     s["cost_s"] = {{"pairs", c[0]},
                    {"neighbours", c[1]},

@@ -157,7 +157,9 @@ void GasSolver::set_mean_pressure_gradient(const Vec3& g) {
   params_ = p;
 }
 
-double GasSolver::stable_dt() const {
+double StableSteps::min() const { return std::min({advective, viscous, central_advection}); }
+
+StableSteps GasSolver::stable_steps() const {
   const double nu = params_.viscosity / params_.density;
   double emin = 1, emax = 0;
   for (double e : eps_) {
@@ -183,7 +185,7 @@ double GasSolver::stable_dt() const {
   if (u2 > 0)
     dt_cd = params_.scheme == TimeScheme::Euler ? params_.viscous_safety * 2 * nu / u2
                                                 : params_.viscous_safety * std::cbrt(8 * nu / (u2 * u2 * ih2));
-  return std::min({dt_adv, dt_visc, dt_cd});
+  return {dt_adv, dt_visc, dt_cd};
 }
 
 Vec3 GasSolver::momentum_rhs(const FaceField& u, const std::vector<double>& eps, const FaceField& eps_f, double t,

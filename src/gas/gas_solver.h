@@ -87,6 +87,14 @@ struct StepStats {
   Vec3 external_impulse{};                ///< dt int (eps_f (rho g - G) + S) dV [N s] (stage-weighted)
 };
 
+/// The three limits whose minimum is stable_dt() [s] (infinity where a limit does not apply).
+struct StableSteps {
+  double advective = 0;          ///< cfl / sum_a (max|u_a|/h_a)
+  double viscous = 0;            ///< viscous_safety / (2 (4/3) nu r_eps sum_a 1/h_a^2)
+  double central_advection = 0;  ///< the central-advection limit of the time scheme
+  double min() const;
+};
+
 /// Diagnostics of advance(): the sub-steps it took.
 struct AdvanceStats {
   int substeps = 0;
@@ -128,7 +136,9 @@ class GasSolver {
 
   // ---- time stepping -------------------------------------------------------------------------
   /// The largest stable step for the current state [s] (see the model card).
-  double stable_dt() const;
+  double stable_dt() const { return stable_steps().min(); }
+  /// Each limit of stable_dt() for the current state [s] (which one binds).
+  StableSteps stable_steps() const;
   /// One step of dt [s] > 0 (not checked against stable_dt). [Kellogg2023, Eqs. (30), (31)]
   StepStats step(double dt);
   /// Advances by dt_total [s] > 0 in n = ceil(remaining / stable_dt) equal sub-steps (re-evaluated

@@ -36,7 +36,15 @@ void declare_riser_keys(Schema& s) {
          riser);
   s.real("riser.gas_step_fraction", 0.9, "-", Range::open_closed(0.0, 1.0),
          "coupling interval K dt as a fraction of the gas stable step (one gas step per interval)", riser);
+  s.real("riser.gas_drag_courant", 0.0, "-", Range::closed(0.0, 1.0),
+         "largest drag Courant number lambda_max K dt of a coupling interval (lambda: the gas's drag relaxation "
+         "rate, docs/theory-riser-dem.md \"The gas step\"); 0 = no such limit", riser);
   s.choice("riser.gas_scheme", "heun", {"heun", "euler"}, "gas time scheme (src/gas/gas_solver.h)", riser);
+  s.real("riser.gas_cfl", 0.5, "-", Range::open_closed(0.0, 1.0),
+         "advective Courant number of the gas stable step, cfl / sum_a (max|u_a|/h_a) (src/gas/gas_solver.h)", riser);
+  s.real("riser.gas_viscous_safety", 0.5, "-", Range::open_closed(0.0, 1.0),
+         "fraction of the gas's explicit viscous and central-advection limits taken by its stable step "
+         "(src/gas/gas_solver.h; benchmarks/results/riser_dem.md \"A longer gas step\")", riser);
   s.choice("riser.gas_preconditioner", "fft", {"fft", "jacobi", "incomplete_cholesky"},
            "preconditioner of the gas pressure solve (src/gas/pressure_poisson.h); the results agree to the solver "
            "tolerance, the cost differs (benchmarks/results/gas_solver.md)", riser);

@@ -12,7 +12,7 @@ expect_rc 0 "tiny run" -- "$CLI" riser-dem --eps-s 0.01 --out "$TMP/a" --duratio
 expect_json_keys "$TMP/out" eps_s particles gas_cells simulated_time_s averaging_window_s phi fraction_above_S \
   entrainment_kg_m2_s total_entrainment_kg_m2_s slip_velocity_m_s theta_m2_s2 u_gas_m_s steady steady_criterion \
   momentum_balance_error gas_mass_error particle_steps_per_second phi_stderr entrainment_stderr_kg_m2_s \
-  total_entrainment_stderr_kg_m2_s
+  total_entrainment_stderr_kg_m2_s gas_dt_mean_s gas_drag_courant_max
 for f in timeseries.csv stats.json summary.json checkpoint.json; do
   checks=$((checks + 1)); [ -s "$TMP/a/$f" ] || { echo "FAIL: $f not written"; fails=$((fails + 1)); }
 done
@@ -23,6 +23,9 @@ assert abs(sum(d["phi"]) + d["fraction_above_S"] - 1) < 1e-12, d["phi"]
 assert d["momentum_balance_error"] < 1e-10, d["momentum_balance_error"]
 assert d["gas_mass_error"] < 1e-12, d["gas_mass_error"]
 assert abs(d["u_gas_m_s"] - 0.515) < 1e-15
+# the gas step: K DEM steps per gas step, at most the stable step; drag Courant number positive
+assert 0 < d["gas_dt_mean_s"] <= 0.9 * 0.5 / (2 * 4 / 3 * 1.8335e-5 / 0.97 * 3 / 128e-6**2) * 1.001, d["gas_dt_mean_s"]
+assert 0 < d["gas_drag_courant_max"] < 1, d["gas_drag_courant_max"]
 PY
 checks=$((checks + 1))
 # bad input: exit 2, the message names the option, its value and the range; nothing written
@@ -38,6 +41,7 @@ bad "--particles -5" "--particles = -5: must be in [1, 1e+07]" -- "$CLI" riser-d
 bad "--duration -1" "--duration = -1: must be in (0, 1000]" -- "$CLI" riser-dem --eps-s 0.01 --duration -1 --out "$TMP/none"
 bad "--threads -1" "--threads = -1: must be in [0, inf)" -- "$CLI" riser-dem --eps-s 0.01 --threads -1 --out "$TMP/none"
 bad "--replicate -1" "--replicate = -1: must be in [0, inf)" -- "$CLI" riser-dem --eps-s 0.01 --replicate -1 --out "$TMP/none"
+bad "riser.gas_cfl 2" "riser.gas_cfl = 2 (from --set): must be in (0, 1]" -- "$CLI" riser-dem --eps-s 0.01 --set riser.gas_cfl=2 --out "$TMP/none"
 bad "--snapshots 0" "--snapshots = 0: must be in (0, inf)" -- "$CLI" riser-dem --eps-s 0.01 --snapshots 0 --out "$TMP/none"
 bad "--cohesion maybe" "--cohesion = maybe: must be on or off" -- "$CLI" riser-dem --eps-s 0.01 --cohesion maybe --out "$TMP/none"
 bad "no --eps-s" "riser-dem needs --eps-s X" -- "$CLI" riser-dem --out "$TMP/none"
