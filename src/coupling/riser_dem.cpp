@@ -317,8 +317,10 @@ void RiserDem::advance() {
   // drag Courant number / lambda_max of the coefficients just gathered (at the interval's start)
   double dt_gas = spec_.gas_step_fraction * gas_.stable_dt();
   if (spec_.gas_drag_courant > 0.0) {
+    const auto t0 = Clock::now();  // one more deposit: part of the coupling transfer's cost
     const double lam = drag_rate_max();
     if (lam > 0.0) dt_gas = std::min(dt_gas, spec_.gas_drag_courant / lam);
+    coupling_s_ += seconds_since(t0);
   }
   const int k = std::max(1, static_cast<int>(std::floor(dt_gas / dt)));
   const double dt_c = k * dt;
