@@ -404,10 +404,14 @@ TEST(RiserDem, GasStepFollowsItsLimitsAndKeysAndTheDragRateIsTheDepositedCoeffic
   two.advance();
   EXPECT_EQ(two.sample().dem_steps_per_gas_step, static_cast<int>(std::floor(0.001 / lam / dt1)));
   EXPECT_LE(two.sample().gas_drag_rate_max_1_s * two.sample().gas_dt_s, 0.001 * (1 + 1e-6));
-  // the order of magnitude by hand: beta over the gas mass of the filter volume (2 pi)^(3/2) sigma^3
+  // by hand: beta over the gas mass of the kernel's volume (2 pi s^2)^(3/2), s^2 = sigma^2 + h^2/4.
+  // The largest cell value of the discrete kernel lies within [0.95, 1.002] of the continuous peak
+  // per axis for any position in the cell (lowest with the particle on a cell face), so the rate
+  // is within [0.85, 1.01] of this for any position.
   const double sig2 = lone.filter_width_m * lone.filter_width_m + 128e-6 * 128e-6 / 4;
-  EXPECT_NEAR(s.gas_drag_rate_max_1_s, beta / (rho * std::pow(2 * std::numbers::pi * sig2, 1.5)),
-              0.1 * s.gas_drag_rate_max_1_s);
+  const double ratio = s.gas_drag_rate_max_1_s / (beta / (rho * std::pow(2 * std::numbers::pi * sig2, 1.5)));
+  EXPECT_GT(ratio, 0.85);
+  EXPECT_LT(ratio, 1.01);
 }
 
 // ---- the riser's collision observer (riser_collisions.h) -----------------------------------

@@ -36,8 +36,10 @@ GridFilter::GridFilter(const gas::PeriodicGrid& grid, double sigma_m) : grid_(&g
     for (int p = 0; p < n; ++p)
       for (int q = 0; q < n; ++q) c2[static_cast<std::size_t>((p + q) % n)] += c[static_cast<std::size_t>(p)] * c[static_cast<std::size_t>(q)];
     for (int m = 0; m < n; ++m)  // the nonzero circulant offsets (all of them when the kernel wraps the box)
-      if (c[static_cast<std::size_t>(m)] != 0.0) nz_[static_cast<std::size_t>(a)].emplace_back(m, c[static_cast<std::size_t>(m)]);
-    for (const auto& [m, cm] : nz_[static_cast<std::size_t>(a)]) coef_[static_cast<std::size_t>(a)].push_back(cm);
+      if (c[static_cast<std::size_t>(m)] != 0.0) {
+        offset_[static_cast<std::size_t>(a)].push_back(m);
+        coef_[static_cast<std::size_t>(a)].push_back(c[static_cast<std::size_t>(m)]);
+      }
   }
 }
 
@@ -103,7 +105,7 @@ void GridFilter::apply(std::vector<double>& f) const {
   const std::size_t nx = static_cast<std::size_t>(n[0]), slab = nx * static_cast<std::size_t>(n[1]);
   halo_.resize(2 * slab);
   for (int a = 0; a < 3; ++a) {
-    const auto& taps = nz_[static_cast<std::size_t>(a)];
+    const auto& taps = offset_[static_cast<std::size_t>(a)];
     const auto& coef = coef_[static_cast<std::size_t>(a)];
     src_.resize(taps.size());
     const double* in = f.data();
@@ -115,14 +117,14 @@ void GridFilter::apply(std::vector<double>& f) const {
       for (std::size_t base = 0; base < total; base += len) {
         std::copy(in + base, in + base + len, halo);
         std::copy(in + base, in + base + len, halo + len);
-        for (std::size_t t = 0; t < taps.size(); ++t) src_[t] = halo + static_cast<std::size_t>(taps[t].first) * shift;
+        for (std::size_t t = 0; t < taps.size(); ++t) src_[t] = halo + static_cast<std::size_t>(taps[t]) * shift;
         sum_taps(out + base, src_.data(), coef.data(), taps.size(), len);
       }
     } else {
       const int nz = n[2];
       for (int i = 0; i < nz; ++i) {
         for (std::size_t t = 0; t < taps.size(); ++t) {
-          int k = i + taps[t].first;
+          int k = i + taps[t];
           if (k >= nz) k -= nz;
           src_[t] = in + static_cast<std::size_t>(k) * slab;
         }

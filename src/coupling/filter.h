@@ -61,8 +61,9 @@ class GridFilter {
   double sigma_;
   std::array<std::vector<double>, 3> w_;  // w_[a][m], m = 0..M (symmetric)
   std::array<std::vector<double>, 3> circ_, circ2_;  // circ_[a][m], m = 0..n_a-1; circ2_ = circ_ * circ_
-  std::array<std::vector<std::pair<int, double>>, 3> nz_;  // nonzero (offset, weight) of circ_
-  std::array<std::vector<double>, 3> coef_;  // the weights of nz_, in its order
+  // the nonzero entries of circ_ in increasing offset: offset_[a][t] and its weight coef_[a][t]
+  std::array<std::vector<int>, 3> offset_;
+  std::array<std::vector<double>, 3> coef_;
   mutable std::vector<double> out_;  // the pass's output, swapped with the field
   mutable std::vector<double> halo_;  // a line or x-y slab, twice over (apply's periodic wrap)
   mutable std::vector<const double*> src_;  // the taps' source pointers of one pass

@@ -578,6 +578,9 @@ RiserSample RiserDem::sample() const {
   return s;
 }
 
+// The drag source of Eq. (31), -B (u_g - v) per volume with the App. A coefficients beta_i deposited
+// as B [kg/(m^3 s)], relaxes the gas velocity at lambda = B / (rho_g eps_g) [1/s]. [Kellogg2023,
+// Eq. (31), App. A]
 double RiserDem::drag_rate_max() const {
   const auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());

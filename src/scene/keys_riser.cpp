@@ -44,7 +44,7 @@ void declare_riser_keys(Schema& s) {
          "advective Courant number of the gas stable step, cfl / sum_a (max|u_a|/h_a) (src/gas/gas_solver.h)", riser);
   s.real("riser.gas_viscous_safety", 0.5, "-", Range::open_closed(0.0, 1.0),
          "fraction of the gas's explicit viscous and central-advection limits taken by its stable step "
-         "(src/gas/gas_solver.h; benchmarks/results/riser_dem.md \"A longer gas step\")", riser);
+         "(src/gas/gas_solver.h; benchmarks/results/riser_dem.md \"The gas step's limits\")", riser);
   s.choice("riser.gas_preconditioner", "fft", {"fft", "jacobi", "incomplete_cholesky"},
            "preconditioner of the gas pressure solve (src/gas/pressure_poisson.h); the results agree to the solver "
            "tolerance, the cost differs (benchmarks/results/gas_solver.md)", riser);
