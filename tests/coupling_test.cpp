@@ -264,11 +264,16 @@ TEST(RiserDem, HomogeneousSlipSolvesItsForceBalanceAtAnyFraction) {
 }
 
 TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {
-  for (const char* scheme : {"heun", "heun_incremental"}) {
-  SCOPED_TRACE(scheme);
+  // both Heun forms, and several coupling intervals per gas step (the drag impulses of M intervals
+  // deposited with their own stencils, the pressure impulse spread over the M intervals)
+  const std::pair<const char*, long> cases[] = {{"heun", 1}, {"heun_incremental", 1}, {"heun_incremental", 2}, {"heun", 3}};
+  for (const auto& [scheme, intervals] : cases) {
+  SCOPED_TRACE(std::string(scheme) + ", intervals per gas step " + std::to_string(intervals));
   scene::Scene sc = small_noncohesive_riser();
   sc.set("riser.gas_scheme", std::string(scheme));
+  sc.set("riser.intervals_per_gas_step", intervals);
   const auto spec = riser_dem_spec(sc, 0);
+  EXPECT_EQ(spec.intervals_per_gas_step, intervals);
   dem::InitialState init;
   init.particles = spec.particles;
   init.random_velocity_m_s = 0.0;
@@ -287,6 +292,83 @@ TEST(RiserDem, MomentumAndGasMassAreConservedToRoundOff) {
   EXPECT_EQ(r.system().vy(), q.system().vy());
   EXPECT_EQ(r.gas().velocity(1), q.gas().velocity(1));
   }
+}
+
+// riser.intervals_per_gas_step = M (riser_dem.h, docs/theory-riser-dem.md "The gas step"): one
+// advance() is one gas step of M intervals of K DEM steps, M K dt <= the fraction of the stable
+// step; the drag the gas receives is the mean over the gas step; a lone particle still settles at
+// the isolated terminal slip with the gas step twice the interval.
+TEST(RiserDem, SeveralIntervalsPerGasStepMakeOneGasStepOfTheirSum) {
+  scene::Scene sc = small_noncohesive_riser();
+  sc.set("riser.intervals_per_gas_step", 2L);
+  const auto spec = riser_dem_spec(sc, 0);
+  dem::InitialState init;
+  init.particles = spec.particles;
+  init.random_velocity_m_s = 0.0;
+  RiserDem r(spec, dem::random_particles(spec.dem, init, 7));
+  const double dt = r.system().dt();
+  for (int k = 0; k < 3; ++k) {
+    const double stable = r.gas().stable_dt();
+    const auto steps0 = r.dem_steps();
+    const auto gas0 = r.gas_steps();
+    r.advance();
+    const int k2 = static_cast<int>(std::floor(spec.gas_step_fraction * stable / (2 * dt)));
+    EXPECT_EQ(r.gas_steps() - gas0, 1);
+    EXPECT_EQ(r.dem_steps() - steps0, 2 * k2);
+    EXPECT_EQ(r.sample().dem_steps_per_gas_step, 2 * k2);
+    EXPECT_EQ(r.sample().gas_dt_s, 2 * k2 * dt);
+  }
+  EXPECT_THROW(sc.set("riser.intervals_per_gas_step", 0L), InvalidParameter);
+  EXPECT_THROW(sc.set("riser.intervals_per_gas_step", 17L), InvalidParameter);
+
+  // frozen lone particle in a uniform upflow: the mean drag over the gas step is beta U whatever M
+  scene::Scene fz = small_noncohesive_riser();
+  fz.set("riser.frozen_particles", true);
+  dem::Particle p;
+  const auto one = riser_dem_spec(fz, 1);
+  p.radius_m = 0.5 * one.diameter_m;
+  p.mass_kg = one.density_kg_m3 * std::numbers::pi / 6 * std::pow(one.diameter_m, 3);
+  p.position_m = {3.3 * 128e-6, 7.6 * 128e-6, 4.1 * 128e-6};
+  std::array<double, 2> drag{};
+  for (long m : {1L, 3L}) {
+    fz.set("riser.intervals_per_gas_step", m);
+    RiserDem q(riser_dem_spec(fz, 1), {p});
+    q.set_uniform_gas_velocity({0.0, 0.2, 0.0});
+    q.advance();
+    drag[m == 1 ? 0 : 1] = q.mean_drag_y()[0];
+  }
+  EXPECT_GT(drag[0], 0.0);
+  EXPECT_NEAR(drag[1], drag[0], 1e-12 * drag[0]);
+
+  // a lone free particle starting at the isolated terminal velocity (V-RDEM-001's set-up, quick box)
+  // keeps it within 1 % with M = 2 and the gas step twice the default (cfl, viscous safety 1)
+  scene::Scene st = scene::Scene::embedded(scene::kRiserScene);
+  st.set("riser.width", 8 * 128e-6);
+  st.set("riser.height", 32 * 128e-6);
+  st.set("cohesion.enabled", false);
+  st.set("riser.intervals_per_gas_step", 2L);
+  st.set("riser.gas_cfl", 1.0);
+  st.set("riser.gas_viscous_safety", 1.0);
+  st.set("riser.gas_scheme", std::string("heun_incremental"));
+  const auto ls = riser_dem_spec(st, 1);
+  const double slip_t = homogeneous_slip(ls, 0.0);
+  p.position_m = {3.5 * 128e-6, 10.5 * 128e-6, 5.5 * 128e-6};
+  p.velocity_m_s = {0.0, -slip_t, 0.0};
+  RiserDem lone(ls, {p});
+  lone.set_uniform_gas_velocity({0.0, p.mass_kg * slip_t / lone.gas().total_mass(), 0.0});
+  double sum = 0;
+  int n = 0;
+  const double duration = 0.1;  // V-RDEM-001 --quick: the disturbance builds up over the first ~0.05 s
+  while (lone.time() < duration) {
+    lone.advance();
+    if (lone.time() >= 0.6 * duration) {
+      sum += lone.mean_gas_velocity()[1] - lone.system().vy()[0];
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_NEAR(sum / n, slip_t, 0.01 * slip_t);
+  EXPECT_LT(lone.sample().momentum_balance, 1e-10);
 }
 
 // The structure observers and the entrainment bookkeeping of RiserDem::sample() (the path every

@@ -91,6 +91,7 @@ RiserDemSpec riser_dem_spec(const scene::Scene& s, int particles_override) {
   p.checkpoint_interval_s = s.real("riser.checkpoint_interval");
   p.gas_step_fraction = s.real("riser.gas_step_fraction");
   p.gas_drag_courant = s.real("riser.gas_drag_courant");
+  p.intervals_per_gas_step = static_cast<int>(s.integer("riser.intervals_per_gas_step"));
   p.sizes = static_cast<int>(s.integer("closures.sizes"));
   p.summary_blocks = static_cast<int>(s.integer("riser.summary_blocks"));
   p.grid = gas::grid_for_box(p.box_m, s.real("riser.grid_ratio") * p.diameter_m);
@@ -151,9 +152,10 @@ struct RiserDem::Impl {
   // (refresh_forces) to the one before its last step's, i.e. exactly the drags its kicks apply
   bool accumulate = false;
   // carried between intervals (checkpointed)
-  std::vector<double> fpx, fpy, fpz;    // mean drag of the previous interval [N]
+  std::vector<double> fpx, fpy, fpz;    // mean drag over the previous gas step [N]
+  std::vector<double> fnx, fny, fnz;    // the same, being summed over this gas step's intervals [N]
   double dt_prev = 0;                   // length of the previous gas step [s]
-  double dt_last = 0;                   // length of the last interval [s]
+  double dt_last = 0;                   // length of the last gas step [s]
   // scratch
   std::vector<double> a, b, c, phi, selfw, field;
   gas::FaceField src;
@@ -168,7 +170,7 @@ RiserDem::RiserDem(const RiserDemSpec& spec, std::vector<dem::Particle> particle
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   for (auto* v : {&m.ux, &m.uy, &m.uz, &m.beta, &m.cx, &m.cy, &m.cz, &m.jx, &m.jy, &m.jz,
-                  &m.fpx, &m.fpy, &m.fpz})
+                  &m.fpx, &m.fpy, &m.fpz, &m.fnx, &m.fny, &m.fnz})
     v->assign(n, 0.0);
   m.vp = kPi / 6.0 * std::pow(spec_.diameter_m, 3);
   for (int a = 0; a < 3; ++a) m.src[static_cast<std::size_t>(a)].assign(gas_.grid().size(), 0.0);
@@ -261,8 +263,21 @@ std::array<double, 3> RiserDem::mean_gas_velocity() const {
 }
 
 void RiserDem::gather() {
-  auto& m = *impl_;
   const auto t0 = Clock::now();
+  gather_particles();
+  auto& m = *impl_;
+  // pressure gradient: the periodic part of the last gas step (its impulse, spread over this gas
+  // step: scaled by dt_prev / dt of this gas step in advance()) and the mean G. Gathered at the
+  // positions the gas step's eps_g was deposited from, so that the particles receive the impulse
+  // the gas gave (the cancellation in riser_dem.h); frozen over the gas step's intervals.
+  m.transfer.gather_face(gas_.pressure_gradient(0), 0, m.a);
+  m.transfer.gather_face(gas_.pressure_gradient(1), 1, m.b);
+  m.transfer.gather_face(gas_.pressure_gradient(2), 2, m.c);
+  coupling_s_ += seconds_since(t0);
+}
+
+void RiserDem::gather_particles() {
+  auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   m.transfer.set_positions(sys_->x().data(), sys_->y().data(), sys_->z().data(), n);
   // solids fraction seen by each particle, own volume removed
@@ -294,12 +309,6 @@ void RiserDem::gather() {
     const double F = kinetic::bso_drag(phi, re).F;  // App. A (the continuum's code)
     m.beta[i] = kinetic::bso_particle_drag_coefficient(mu, phi, d, F);
   }
-  // pressure gradient: the periodic part of the last gas step (its impulse, spread over this
-  // interval: scaled by dt_prev / dt of this interval in advance()) and the mean G
-  m.transfer.gather_face(gas_.pressure_gradient(0), 0, m.a);
-  m.transfer.gather_face(gas_.pressure_gradient(1), 1, m.b);
-  m.transfer.gather_face(gas_.pressure_gradient(2), 2, m.c);
-  coupling_s_ += seconds_since(t0);
 }
 
 void RiserDem::set_step_observer(StepObserver f, std::int64_t every) {
@@ -312,9 +321,11 @@ void RiserDem::advance() {
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   const double dt = sys_->dt();
+  const int intervals = spec_.intervals_per_gas_step;
   gather();
-  // K DEM steps per gas step, K dt <= fraction * the gas stable step and, if asked, K dt <= the
-  // drag Courant number / lambda_max of the coefficients just gathered (at the interval's start)
+  // One gas step of M coupling intervals of K DEM steps each: M K dt <= fraction * the gas stable
+  // step and, if asked, M K dt <= the drag Courant number / lambda_max of the coefficients just
+  // gathered (at the gas step's start; the drag reaction enters the gas over the whole gas step)
   double dt_gas = spec_.gas_step_fraction * gas_.stable_dt();
   if (spec_.gas_drag_courant > 0.0) {
     const auto t0 = Clock::now();  // one more deposit: part of the coupling transfer's cost
@@ -322,9 +333,10 @@ void RiserDem::advance() {
     if (lam > 0.0) dt_gas = std::min(dt_gas, spec_.gas_drag_courant / lam);
     coupling_s_ += seconds_since(t0);
   }
-  const int k = std::max(1, static_cast<int>(std::floor(dt_gas / dt)));
-  const double dt_c = k * dt;
-  const double scale = m.dt_prev > 0.0 ? m.dt_prev / dt_c : 0.0;
+  const int k = std::max(1, static_cast<int>(std::floor(dt_gas / (intervals * dt))));
+  const double dt_c = k * dt;                // one coupling interval
+  const double dt_g = intervals * dt_c;      // the gas step
+  const double scale = m.dt_prev > 0.0 ? m.dt_prev / dt_g : 0.0;
   const auto& G = spec_.gas.mean_pressure_gradient;
   const double g = spec_.gravity_m_s2;
   for (std::size_t i = 0; i < n; ++i) {
@@ -333,51 +345,74 @@ void RiserDem::advance() {
     m.cy[i] = -mass * g - m.vp * (G[1] + scale * m.b[i]);
     m.cz[i] = -m.vp * (G[2] + scale * m.c[i]);
   }
-  std::fill(m.jx.begin(), m.jx.end(), 0.0);
-  std::fill(m.jy.begin(), m.jy.end(), 0.0);
-  std::fill(m.jz.begin(), m.jz.end(), 0.0);
-  if (spec_.frozen) {
-    // particles held: the drag at v = 0 for the whole interval
-    for (std::size_t i = 0; i < n; ++i) {
-      m.jx[i] = m.beta[i] * m.ux[i] * dt_c;
-      m.jy[i] = m.beta[i] * m.uy[i] * dt_c;
-      m.jz[i] = m.beta[i] * m.uz[i] * dt_c;
+  for (auto& f : m.src) std::fill(f.begin(), f.end(), 0.0);
+  for (int q = 0; q < intervals; ++q) {
+    if (q > 0) {  // a new interval within the gas step: u_i, phi_i, beta_i at the particles' new positions
+      const auto t0 = Clock::now();
+      gather_particles();
+      coupling_s_ += seconds_since(t0);
     }
-  } else {
-    // Kick s (s = 0..k-1) applies the drag of the evaluation before it: refresh_forces() for
-    // s = 0, the force evaluation of step s - 1 after. Those k drags are the interval's impulse;
-    // the evaluation at the end of step k - 1 belongs to the next interval.
-    m.accumulate = true;
-    sys_->refresh_forces();  // the first kick of the interval uses this interval's coupling
-    for (int s = 0; s < k; ++s) {
-      if (s == k - 1) m.accumulate = false;
-      sys_->step();
-      if (observer_ && sys_->steps() % observe_every_ == 0) observer_(*sys_);
+    std::fill(m.jx.begin(), m.jx.end(), 0.0);
+    std::fill(m.jy.begin(), m.jy.end(), 0.0);
+    std::fill(m.jz.begin(), m.jz.end(), 0.0);
+    if (spec_.frozen) {
+      // particles held: the drag at v = 0 for the whole interval
+      for (std::size_t i = 0; i < n; ++i) {
+        m.jx[i] = m.beta[i] * m.ux[i] * dt_c;
+        m.jy[i] = m.beta[i] * m.uy[i] * dt_c;
+        m.jz[i] = m.beta[i] * m.uz[i] * dt_c;
+      }
+    } else {
+      // Kick s (s = 0..k-1) applies the drag of the evaluation before it: refresh_forces() for
+      // s = 0, the force evaluation of step s - 1 after. Those k drags are the interval's impulse;
+      // the evaluation at the end of step k - 1 belongs to the next interval.
+      m.accumulate = true;
+      sys_->refresh_forces();  // the first kick of the interval uses this interval's coupling
+      for (int s = 0; s < k; ++s) {
+        if (s == k - 1) m.accumulate = false;
+        sys_->step();
+        if (observer_ && sys_->steps() % observe_every_ == 0) observer_(*sys_);
+      }
+      m.accumulate = false;
     }
-    m.accumulate = false;
+    deposit_drag(q, dt_g);
   }
-  m.k_last = k;
-  finish(dt_c);
+  m.k_last = intervals * k;
+  finish(dt_g);
 }
 
-void RiserDem::finish(double dt_c) {
+void RiserDem::deposit_drag(int interval, double dt_g) {
   auto& m = *impl_;
   const auto t0 = Clock::now();
   const std::size_t n = static_cast<std::size_t>(sys_->size());
-  // drag reaction (stencils of the gather)
-  for (int a = 0; a < 3; ++a) std::fill(m.src[static_cast<std::size_t>(a)].begin(), m.src[static_cast<std::size_t>(a)].end(), 0.0);
-  const double inv = 1.0 / dt_c;
-  for (std::size_t i = 0; i < n; ++i) {
-    m.fpx[i] = m.jx[i] * inv;
-    m.fpy[i] = m.jy[i] * inv;
-    m.fpz[i] = m.jz[i] * inv;
-  }
+  // The interval's drag impulse as the gas step's mean force: F_p = sum over the intervals of
+  // j / dt_g, and its reaction -F_p deposited (added to the gas step's source, zeroed in
+  // advance()) with the stencils the interval gathered with.
+  const double inv = 1.0 / dt_g;
   m.a.resize(n), m.b.resize(n), m.c.resize(n);
-  for (std::size_t i = 0; i < n; ++i) m.a[i] = -m.fpx[i], m.b[i] = -m.fpy[i], m.c[i] = -m.fpz[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double fx = m.jx[i] * inv, fy = m.jy[i] * inv, fz = m.jz[i] * inv;
+    if (interval == 0)
+      m.fnx[i] = fx, m.fny[i] = fy, m.fnz[i] = fz;
+    else
+      m.fnx[i] += fx, m.fny[i] += fy, m.fnz[i] += fz;
+    m.a[i] = -fx, m.b[i] = -fy, m.c[i] = -fz;
+  }
   m.transfer.deposit_face(m.a, 0, m.src[0]);
   m.transfer.deposit_face(m.b, 1, m.src[1]);
   m.transfer.deposit_face(m.c, 2, m.src[2]);
+  coupling_s_ += seconds_since(t0);
+}
+
+void RiserDem::finish(double dt_g) {
+  auto& m = *impl_;
+  const auto t0 = Clock::now();
+  const std::size_t n = static_cast<std::size_t>(sys_->size());
+  // the gas step's mean drag: the disturbance the gas is about to receive (the next gather's
+  // self-correction, riser_dem.h)
+  std::swap(m.fpx, m.fnx), std::swap(m.fpy, m.fny), std::swap(m.fpz, m.fnz);
   // new solids fraction and the rate that takes the gas there in this step
+  const double inv = 1.0 / dt_g;
   m.transfer.set_positions(sys_->x().data(), sys_->y().data(), sys_->z().data(), n);
   m.transfer.deposit(std::vector<double>(n, m.vp), m.field);
   const auto& eps = gas_.eps();
@@ -392,12 +427,12 @@ void RiserDem::finish(double dt_c) {
   gas_.set_momentum_source(m.src);
   coupling_s_ += seconds_since(t0);
   const auto t1 = Clock::now();
-  const auto st = gas_.step(dt_c);
+  const auto st = gas_.step(dt_g);
   gas_s_ += seconds_since(t1);
   cg_total_ += st.pressure_iterations;
   cg_max_ = std::max(cg_max_, st.pressure_iterations);
-  m.dt_prev = dt_c;
-  m.dt_last = dt_c;
+  m.dt_prev = dt_g;
+  m.dt_last = dt_g;
 }
 
 std::array<double, 2> RiserDem::mean_drag_y() const {

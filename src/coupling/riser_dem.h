@@ -14,16 +14,19 @@
 //   Gas (Eqs. 30-31): src/gas/gas_solver.h on the box's periodic MAC grid (cells of
 //     riser.grid_ratio d_1), driven by G, with eps_g = 1 - (deposited solids fraction) and the
 //     drag reaction deposited as its momentum source.
-//   Coupling (filter.h, self_response.h; docs/theory-riser-dem.md): one gas step per coupling
-//     interval of K DEM steps, K dt <= the gas stable step (and, with riser.gas_drag_courant > 0,
-//     K dt lambda_max <= that number, lambda_max the largest drag relaxation rate of the gas). At the start of an interval the gas
-//     velocity, pressure gradient and solids fraction are gathered at the particles with the
-//     filtered kernel and frozen for the interval; the drag coefficient beta_i is evaluated once
-//     per interval, the drag force beta_i (u_i - v_i) every DEM step. The particle's own steady
-//     disturbance is removed (u_i = gathered + M(|slip|) F_i, F_i the drag of the previous interval) and its
-//     own volume is removed from the gathered phi. At the end the drag impulse of the interval is
-//     deposited (with the stencils it was gathered with), the new solids fraction deposited, and
-//     the gas advanced one step with d eps_g/dt = (new - old)/(K dt).
+//   Coupling (filter.h, self_response.h; docs/theory-riser-dem.md): one gas step per M coupling
+//     intervals of K DEM steps (M = riser.intervals_per_gas_step, default 1), M K dt <= the gas
+//     stable step (and, with riser.gas_drag_courant > 0, M K dt lambda_max <= that number,
+//     lambda_max the largest drag relaxation rate of the gas). At the start of an interval the gas
+//     velocity and solids fraction are gathered at the particles with the filtered kernel and
+//     frozen for the interval; the drag coefficient beta_i is evaluated once per interval, the
+//     drag force beta_i (u_i - v_i) every DEM step. The pressure gradient is gathered at the start
+//     of the gas step and frozen over its M intervals. The particle's own steady disturbance is
+//     removed (u_i = gathered + M(|slip|) F_i, F_i the mean drag of the previous gas step, the one
+//     the gas received) and its own volume is removed from the gathered phi. At the end of each
+//     interval its drag impulse is deposited (with the stencils it was gathered with); after the
+//     M-th, the new solids fraction is deposited and the gas advanced one step of M K dt with
+//     d eps_g/dt = (new - old)/(M K dt).
 //   Conservation (to round-off): gas volume; particle volume on the grid; mixture momentum —
 //     the drag impulse is the same on both sides, G and gravity balance exactly, and the particles
 //     receive the pressure impulse -dt sum_faces grad p' eps_s,f V_cell of the gas step just taken
@@ -78,8 +81,9 @@ struct RiserDemSpec {
   double averaging_start_s = 0.5;
   double output_interval_s = 1e-3;
   double checkpoint_interval_s = 0.05;
-  double gas_step_fraction = 0.9;     ///< K dt <= this * the gas stable step
-  double gas_drag_courant = 0.0;      ///< K dt <= this / lambda_max (the drag Courant limit); 0 = none
+  double gas_step_fraction = 0.9;     ///< M K dt <= this * the gas stable step
+  int intervals_per_gas_step = 1;     ///< M: coupling intervals (of K DEM steps) per gas step, >= 1
+  double gas_drag_courant = 0.0;      ///< M K dt <= this / lambda_max (the drag Courant limit); 0 = none
   int sizes = 5;                      ///< S
   int summary_blocks = 10;
   gas::GridSpec grid;
@@ -142,7 +146,7 @@ class RiserDem {
   /// reads the system and must not change it (the collision observer, riser_collisions.h).
   using StepObserver = std::function<void(const dem::DemSystem&)>;
   void set_step_observer(StepObserver f, std::int64_t every);
-  /// One coupling interval (K DEM steps + one gas step). Throws NumericalFailure.
+  /// One gas step: M coupling intervals of K DEM steps each, then the gas step. Throws NumericalFailure.
   void advance();
   double time() const { return gas_.time(); }  ///< the gas clock [s] (frozen particles do not step)
   const dem::DemSystem& system() const { return *sys_; }
@@ -170,8 +174,10 @@ class RiserDem {
   void restore(const Json& j);
 
  private:
-  void gather();    // start of an interval: per-particle u_i, beta_i, constant forces
-  void finish(double dt_c);  // end: deposit and one gas step
+  void gather();    // start of a gas step: gather_particles() and the pressure gradient
+  void gather_particles();   // start of an interval: per-particle u_i, phi_i, beta_i
+  void deposit_drag(int interval, double dt_g);  // end of an interval: its drag reaction onto the gas source
+  void finish(double dt_g);  // end of the gas step's intervals: eps_g rate and one gas step
   /// lambda_max = max over cells of B_c / (rho_g eps_g,c) [1/s], B = G T^T beta / V_cell deposited
   /// with the transfer's current stencils; NaN when beta or the stencils are not set.
   double drag_rate_max() const;

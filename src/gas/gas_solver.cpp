@@ -340,19 +340,22 @@ StepStats GasSolver::step(double dt) {
   };
   // Stage 1: rho eps_f^{n+1} u* = rho eps_f^n u^n + dt R(u^n, t^n); project.
   const Vec3 ext0 = momentum_rhs(u_, eps_, eps_f_, time_s_, r0_);
-  for (std::size_t a = 0; a < 3; ++a)
-    for (std::size_t c = 0; c < n; ++c) {
-      m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
-      u1_[a][c] = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
-    }
   if (params_.scheme == TimeScheme::HeunIncremental) {
     // Stage 1 without a pressure solve: the previous step's pressure gradient stands in for the
-    // projection, u1 = u* - (dt/rho) grad p'^n. [LeMoin1991]
-    for (std::size_t a = 0; a < 3; ++a) {
-      const double k = dt / rho;
-      for (std::size_t c = 0; c < n; ++c) u1_[a][c] -= k * gp_[a][c];
-    }
+    // projection, u1 = u* - (dt/rho) grad p'^n (in the same pass as u*). [LeMoin1991]
+    const double k = dt / rho;
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t c = 0; c < n; ++c) {
+        m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
+        const double ustar = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
+        u1_[a][c] = ustar - k * gp_[a][c];
+      }
   } else {
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t c = 0; c < n; ++c) {
+        m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
+        u1_[a][c] = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
+      }
     record(project(u1_, dt, phi1_));
   }
   Vec3 ext = ext0;

@@ -35,7 +35,12 @@ void declare_riser_keys(Schema& s) {
   s.real("riser.checkpoint_interval", 0.05, "s", Range::open_closed(0.0, 1000.0), "DEM riser checkpoint interval",
          riser);
   s.real("riser.gas_step_fraction", 0.9, "-", Range::open_closed(0.0, 1.0),
-         "coupling interval K dt as a fraction of the gas stable step (one gas step per interval)", riser);
+         "gas step M K dt as a fraction of the gas stable step (M = riser.intervals_per_gas_step coupling intervals "
+         "of K DEM steps)", riser);
+  s.integer("riser.intervals_per_gas_step", 1, Range::closed(1, 16),
+            "coupling intervals M per gas step: the gas velocity, solids fraction and drag coefficient are gathered "
+            "at the particles M times per gas step and the drag impulses of the M intervals deposited "
+            "(docs/theory-riser-dem.md \"The gas step\")", riser);
   s.real("riser.gas_drag_courant", 0.0, "-", Range::closed(0.0, 1.0),
          "largest drag Courant number lambda_max K dt of a coupling interval (lambda: the gas's drag relaxation "
          "rate, docs/theory-riser-dem.md \"The gas step\"); 0 = no such limit", riser);

@@ -43,6 +43,7 @@ bad "--threads -1" "--threads = -1: must be in [0, inf)" -- "$CLI" riser-dem --e
 bad "--replicate -1" "--replicate = -1: must be in [0, inf)" -- "$CLI" riser-dem --eps-s 0.01 --replicate -1 --out "$TMP/none"
 bad "riser.gas_cfl 2" "riser.gas_cfl = 2 (from --set): must be in (0, 1]" -- "$CLI" riser-dem --eps-s 0.01 --set riser.gas_cfl=2 --out "$TMP/none"
 bad "riser.gas_scheme rk4" 'riser.gas_scheme = "rk4" (from --set): must be one of {heun, euler, heun_incremental}' -- "$CLI" riser-dem --eps-s 0.01 --set riser.gas_scheme=rk4 --out "$TMP/none"
+bad "riser.intervals_per_gas_step 0" "riser.intervals_per_gas_step = 0 (from --set): must be in [1, 16]" -- "$CLI" riser-dem --eps-s 0.01 --set riser.intervals_per_gas_step=0 --out "$TMP/none"
 bad "--snapshots 0" "--snapshots = 0: must be in (0, inf)" -- "$CLI" riser-dem --eps-s 0.01 --snapshots 0 --out "$TMP/none"
 bad "--cohesion maybe" "--cohesion = maybe: must be on or off" -- "$CLI" riser-dem --eps-s 0.01 --cohesion maybe --out "$TMP/none"
 bad "no --eps-s" "riser-dem needs --eps-s X" -- "$CLI" riser-dem --out "$TMP/none"
