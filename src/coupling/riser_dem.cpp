@@ -346,6 +346,7 @@ void RiserDem::advance() {
     m.cz[i] = -m.vp * (G[2] + scale * m.c[i]);
   }
   for (auto& f : m.src) std::fill(f.begin(), f.end(), 0.0);
+  for (auto* f : {&m.fnx, &m.fny, &m.fnz}) std::fill(f->begin(), f->end(), 0.0);
   for (int q = 0; q < intervals; ++q) {
     if (q > 0) {  // a new interval within the gas step: u_i, phi_i, beta_i at the particles' new positions
       const auto t0 = Clock::now();
@@ -375,27 +376,24 @@ void RiserDem::advance() {
       }
       m.accumulate = false;
     }
-    deposit_drag(q, dt_g);
+    deposit_drag(dt_g);
   }
   m.k_last = intervals * k;
   finish(dt_g);
 }
 
-void RiserDem::deposit_drag(int interval, double dt_g) {
+void RiserDem::deposit_drag(double dt_g) {
   auto& m = *impl_;
   const auto t0 = Clock::now();
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   // The interval's drag impulse as the gas step's mean force: F_p = sum over the intervals of
-  // j / dt_g, and its reaction -F_p deposited (added to the gas step's source, zeroed in
-  // advance()) with the stencils the interval gathered with.
+  // j / dt_g (summed into fn, zeroed with the source in advance()), and its reaction -F_p
+  // deposited (added to the gas step's source) with the stencils the interval gathered with.
   const double inv = 1.0 / dt_g;
   m.a.resize(n), m.b.resize(n), m.c.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double fx = m.jx[i] * inv, fy = m.jy[i] * inv, fz = m.jz[i] * inv;
-    if (interval == 0)
-      m.fnx[i] = fx, m.fny[i] = fy, m.fnz[i] = fz;
-    else
-      m.fnx[i] += fx, m.fny[i] += fy, m.fnz[i] += fz;
+    m.fnx[i] += fx, m.fny[i] += fy, m.fnz[i] += fz;
     m.a[i] = -fx, m.b[i] = -fy, m.c[i] = -fz;
   }
   m.transfer.deposit_face(m.a, 0, m.src[0]);

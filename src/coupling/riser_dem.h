@@ -176,7 +176,7 @@ class RiserDem {
  private:
   void gather();    // start of a gas step: gather_particles() and the pressure gradient
   void gather_particles();   // start of an interval: per-particle u_i, phi_i, beta_i
-  void deposit_drag(int interval, double dt_g);  // end of an interval: its drag reaction onto the gas source
+  void deposit_drag(double dt_g);  // end of an interval: its drag reaction onto the gas source
   void finish(double dt_g);  // end of the gas step's intervals: eps_g rate and one gas step
   /// lambda_max = max over cells of B_c / (rho_g eps_g,c) [1/s], B = G T^T beta / V_cell deposited
   /// with the transfer's current stencils; NaN when beta or the stencils are not set.

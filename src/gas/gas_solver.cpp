@@ -340,24 +340,17 @@ StepStats GasSolver::step(double dt) {
   };
   // Stage 1: rho eps_f^{n+1} u* = rho eps_f^n u^n + dt R(u^n, t^n); project.
   const Vec3 ext0 = momentum_rhs(u_, eps_, eps_f_, time_s_, r0_);
-  if (params_.scheme == TimeScheme::HeunIncremental) {
-    // Stage 1 without a pressure solve: the previous step's pressure gradient stands in for the
-    // projection, u1 = u* - (dt/rho) grad p'^n (in the same pass as u*). [LeMoin1991]
-    const double k = dt / rho;
-    for (std::size_t a = 0; a < 3; ++a)
-      for (std::size_t c = 0; c < n; ++c) {
-        m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
-        const double ustar = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
-        u1_[a][c] = ustar - k * gp_[a][c];
-      }
-  } else {
-    for (std::size_t a = 0; a < 3; ++a)
-      for (std::size_t c = 0; c < n; ++c) {
-        m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
-        u1_[a][c] = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
-      }
-    record(project(u1_, dt, phi1_));
-  }
+  // HeunIncremental: stage 1 without a pressure solve, the previous step's pressure gradient
+  // standing in for the projection, u1 = u* - (dt/rho) grad p'^n, in the same pass. [LeMoin1991]
+  const bool incremental = params_.scheme == TimeScheme::HeunIncremental;
+  const double k = dt / rho;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t c = 0; c < n; ++c) {
+      m0_[a][c] = rho * eps_f_[a][c] * u_[a][c];
+      const double ustar = (m0_[a][c] + dt * r0_[a][c]) / (rho * eps_f_new_[a][c]);
+      u1_[a][c] = incremental ? ustar - k * gp_[a][c] : ustar;
+    }
+  if (!incremental) record(project(u1_, dt, phi1_));
   Vec3 ext = ext0;
   if (params_.scheme == TimeScheme::Euler) {
     p_ = phi1_;
@@ -373,7 +366,7 @@ StepStats GasSolver::step(double dt) {
     record(project(u_, dt, phi2_));
     // the pressure whose gradient, times dt eps_f, is the step's pressure impulse: the first stage
     // enters u^{n+1} with weight 1/2 (its phi_1, or p'^n for HeunIncremental), the second with 1
-    const std::vector<double>& first = params_.scheme == TimeScheme::HeunIncremental ? p_ : phi1_;
+    const std::vector<double>& first = incremental ? p_ : phi1_;
     for (std::size_t c = 0; c < n; ++c) p_[c] = 0.5 * first[c] + phi2_[c];
   }
   eps_.swap(eps_new_);
