@@ -18,6 +18,7 @@
 //
 // Run: cohbench verify --filter V-FIG4-001   (--quick: two eps_s)
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ COHBENCH_VERIFICATION_CASE(V_FIG4_001, "V-FIG4-001", "Figure 4 pipeline: DEM ris
   o.depth = ctx.depth == Depth::Full ? figure4::Depth::Full : figure4::Depth::Quick;
   o.out_dir = ctx.depth == Depth::Full ? std::filesystem::path(COHBENCH_SOURCE_DIR) / "runs" / "figure4-full"
                                        : ctx.out_dir / "figure4";
+  // Below full depth the runs are this case's own scratch, minutes long: start them afresh, so that
+  // the case measures the code that runs it, never runs an earlier build (or other defaults) left
+  // there (figure4::run would reuse those, or refuse them as another scene's). At full depth the
+  // hours-long runs in runs/figure4-full are reused or resumed, as `cohbench figure4 --full` does.
+  if (ctx.depth != Depth::Full) std::filesystem::remove_all(o.out_dir);
   std::vector<std::string> user;
   if (ctx.depth == Depth::Quick) {  // two eps_s for 20 ms (the bookkeeping needs samples, not a steady state)
     o.eps_values = {0.0075, 0.02};
