@@ -127,6 +127,29 @@ TEST(Transfer, DepositConservesAndGatherIsItsTranspose) {
   }
 }
 
+// The riser filters its gas fields once per gas step and interpolates them at every coupling
+// interval: the two halves must be the gather, bit for bit, at any positions (a second set too).
+TEST(Transfer, FilterOnceThenInterpolateIsTheGatherBitForBit) {
+  const auto g = small_grid();
+  Transfer t(g, 1.3e-4);
+  std::vector<double> f(g.size());
+  for (std::size_t k = 0; k < f.size(); ++k) f[k] = std::cos(0.21 * static_cast<double>(k)) + 0.3;
+  std::vector<double> gc, gf, at, at2;
+  t.filter_cells(f, gc);
+  t.filter_faces(f, 1, gf);
+  for (unsigned seed : {5u, 11u}) {
+    const auto c = cloud(29, g, seed);
+    t.set_positions(c.x.data(), c.y.data(), c.z.data(), c.q.size());
+    t.gather(f, at);
+    t.interpolate(gc, at2);
+    ASSERT_EQ(at.size(), c.q.size());
+    for (std::size_t i = 0; i < at.size(); ++i) EXPECT_EQ(at[i], at2[i]);
+    t.gather_face(f, 1, at);
+    t.interpolate(gf, at2);
+    for (std::size_t i = 0; i < at.size(); ++i) EXPECT_EQ(at[i], at2[i]);
+  }
+}
+
 TEST(Transfer, SelfWeightIsTheOwnContributionToTheGatheredDeposit) {
   const auto g = small_grid();
   Transfer t(g, 1.3e-4);
@@ -341,7 +364,8 @@ TEST(RiserDem, SeveralIntervalsPerGasStepMakeOneGasStepOfTheirSum) {
   EXPECT_NEAR(drag[1], drag[0], 1e-12 * drag[0]);
 
   // a lone free particle starting at the isolated terminal velocity (V-RDEM-001's set-up, quick box)
-  // keeps it within 1 % with M = 2 and the gas step twice the default (cfl, viscous safety 1)
+  // keeps it within 1 % with M = 2 and the longer gas step (cfl, viscous safety 1, set here so that
+  // the case stays what it says whatever the defaults)
   scene::Scene st = scene::Scene::embedded(scene::kRiserScene);
   st.set("riser.width", 8 * 128e-6);
   st.set("riser.height", 32 * 128e-6);
@@ -420,6 +444,17 @@ TEST(RiserDem, SampleStructureAndFluxesHaveTheirKnownValues) {
 // the sampled drag rate of a lone frozen particle is its App. A coefficient deposited on the grid.
 TEST(RiserDem, GasStepFollowsItsLimitsAndKeysAndTheDragRateIsTheDepositedCoefficient) {
   scene::Scene sc = small_noncohesive_riser();
+  {
+    // the defaults (docs/theory-riser-dem.md "The gas step"); the rest of the test sets what it
+    // needs, so that it holds whatever they are
+    const auto d = riser_dem_spec(sc, 0);
+    EXPECT_EQ(d.gas.cfl, 0.5);
+    EXPECT_EQ(d.gas.viscous_safety, 0.5);
+    EXPECT_EQ(d.gas_drag_courant, 0.0);
+    EXPECT_EQ(d.gas.scheme, gas::TimeScheme::Heun);
+  }
+  sc.set("riser.gas_cfl", 0.5);
+  sc.set("riser.gas_viscous_safety", 0.5);
   const auto spec = riser_dem_spec(sc, 0);
   EXPECT_EQ(spec.gas.cfl, 0.5);
   EXPECT_EQ(spec.gas.viscous_safety, 0.5);

@@ -184,23 +184,36 @@ void Transfer::deposit(const std::vector<double>& q, std::vector<double>& field)
   filter_.apply(field);
 }
 
-void Transfer::gather(const std::vector<double>& f, std::vector<double>& out) const {
-  work_ = f;
-  filter_.apply(work_);
+void Transfer::filter_cells(const std::vector<double>& f, std::vector<double>& g) const {
+  g = f;
+  filter_.apply(g);
+}
+
+void Transfer::filter_faces(const std::vector<double>& u, int axis, std::vector<double>& g) const {
+  // A_cf: the cell value is the mean of its lower face (index c) and upper face (the lower face
+  // of the cell above, plus(c, axis)).
+  g.resize(grid_->size());
+  for (std::size_t c = 0; c < grid_->size(); ++c) g[c] = 0.5 * (u[c] + u[grid_->plus(c, axis)]);
+  filter_.apply(g);
+}
+
+void Transfer::interpolate(const std::vector<double>& g, std::vector<double>& out) const {
   out.resize(st_.size());
   for (std::size_t i = 0; i < st_.size(); ++i) {
     double s = 0.0;
-    for (int k = 0; k < 27; ++k) s += st_[i].weight[static_cast<std::size_t>(k)] * work_[st_[i].index[static_cast<std::size_t>(k)]];
+    for (int k = 0; k < 27; ++k) s += st_[i].weight[static_cast<std::size_t>(k)] * g[st_[i].index[static_cast<std::size_t>(k)]];
     out[i] = s;
   }
 }
 
+void Transfer::gather(const std::vector<double>& f, std::vector<double>& out) const {
+  filter_cells(f, work_);
+  interpolate(work_, out);
+}
+
 void Transfer::gather_face(const std::vector<double>& u, int axis, std::vector<double>& out) const {
-  // A_cf: the cell value is the mean of its lower face (index c) and upper face (the lower face
-  // of the cell above, plus(c, axis)).
-  work2_.resize(grid_->size());
-  for (std::size_t c = 0; c < grid_->size(); ++c) work2_[c] = 0.5 * (u[c] + u[grid_->plus(c, axis)]);
-  gather(work2_, out);
+  filter_faces(u, axis, work_);
+  interpolate(work_, out);
 }
 
 void Transfer::deposit_face(const std::vector<double>& f, int axis, std::vector<double>& s) const {

@@ -91,10 +91,17 @@ class Transfer {
 
   /// field = G T^T q / V_cell (q per particle; field per unit volume). Overwrites field.
   void deposit(const std::vector<double>& q, std::vector<double>& field) const;
-  /// out_i = (T G f)_i (f a cell field). Overwrites out (resized).
+  /// out_i = (T G f)_i (f a cell field). Overwrites out (resized). The same as filter_cells then
+  /// interpolate, bit for bit.
   void gather(const std::vector<double>& f, std::vector<double>& out) const;
-  /// Face field u (one axis) -> per particle: T G A_cf u.
+  /// Face field u (one axis) -> per particle: T G A_cf u (filter_faces then interpolate).
   void gather_face(const std::vector<double>& u_face, int axis, std::vector<double>& out) const;
+  /// The two halves of a gather, for a field gathered at several sets of positions (the riser's
+  /// coupling intervals within one gas step): g = G f (f a cell field) and g = G A_cf u (u a face
+  /// field of one axis), overwriting g; then out_i = (T g)_i at the current positions.
+  void filter_cells(const std::vector<double>& f, std::vector<double>& g) const;
+  void filter_faces(const std::vector<double>& u_face, int axis, std::vector<double>& g) const;
+  void interpolate(const std::vector<double>& g, std::vector<double>& out) const;
   /// Per-particle force component F [N] -> face source [N/m^3]: A_fc G T^T F / V_cell; adds to s.
   void deposit_face(const std::vector<double>& f, int axis, std::vector<double>& s) const;
   /// sum_c (T^T e_i)_c (G T^T e_i)_c / V_cell for each particle [1/m^3]: the particle's own

@@ -156,6 +156,10 @@ struct RiserDem::Impl {
   std::vector<double> fnx, fny, fnz;    // the same, being summed over this gas step's intervals [N]
   double dt_prev = 0;                   // length of the previous gas step [s]
   double dt_last = 0;                   // length of the last gas step [s]
+  // the gas step's filtered fields, G (1 - eps_g) and G A_cf u_a: filtered once at the gas step's
+  // start (gather()) and interpolated at every coupling interval's positions (gather_particles())
+  std::vector<double> gphi;
+  std::array<std::vector<double>, 3> gu;
   // scratch
   std::vector<double> a, b, c, phi, selfw, field;
   gas::FaceField src;
@@ -264,8 +268,13 @@ std::array<double, 3> RiserDem::mean_gas_velocity() const {
 
 void RiserDem::gather() {
   const auto t0 = Clock::now();
-  gather_particles();
   auto& m = *impl_;
+  // the gas fields the gas step's intervals gather from, filtered once: G (1 - eps_g), G A_cf u_a
+  m.field.resize(gas_.grid().size());
+  for (std::size_t c = 0; c < m.field.size(); ++c) m.field[c] = 1.0 - gas_.eps()[c];
+  m.transfer.filter_cells(m.field, m.gphi);
+  for (int a = 0; a < 3; ++a) m.transfer.filter_faces(gas_.velocity(a), a, m.gu[static_cast<std::size_t>(a)]);
+  gather_particles();
   // pressure gradient: the periodic part of the last gas step (its impulse, spread over this gas
   // step: scaled by dt_prev / dt of this gas step in advance()) and the mean G. Gathered at the
   // positions the gas step's eps_g was deposited from, so that the particles receive the impulse
@@ -280,14 +289,13 @@ void RiserDem::gather_particles() {
   auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   m.transfer.set_positions(sys_->x().data(), sys_->y().data(), sys_->z().data(), n);
-  // solids fraction seen by each particle, own volume removed
-  m.field.resize(gas_.grid().size());
-  for (std::size_t c = 0; c < m.field.size(); ++c) m.field[c] = 1.0 - gas_.eps()[c];
-  m.transfer.gather(m.field, m.phi);
+  // solids fraction seen by each particle (own volume removed below) and the gas velocity: the
+  // gas step's filtered fields (gather()) interpolated at the current positions, T G f
+  m.transfer.interpolate(m.gphi, m.phi);
   m.transfer.self_weight(m.selfw);
-  m.transfer.gather_face(gas_.velocity(0), 0, m.a);
-  m.transfer.gather_face(gas_.velocity(1), 1, m.b);
-  m.transfer.gather_face(gas_.velocity(2), 2, m.c);
+  m.transfer.interpolate(m.gu[0], m.a);
+  m.transfer.interpolate(m.gu[1], m.b);
+  m.transfer.interpolate(m.gu[2], m.c);
   const double d = spec_.diameter_m, mu = spec_.gas.viscosity, rho = spec_.gas.density;
   for (std::size_t i = 0; i < n; ++i) {
     double phi = spec_.drag_fraction == DragFraction::Mean ? spec_.solids_fraction

@@ -174,8 +174,8 @@ class RiserDem {
   void restore(const Json& j);
 
  private:
-  void gather();    // start of a gas step: gather_particles() and the pressure gradient
-  void gather_particles();   // start of an interval: per-particle u_i, phi_i, beta_i
+  void gather();    // start of a gas step: filter the gas fields, gather_particles(), the pressure gradient
+  void gather_particles();   // start of an interval: per-particle u_i, phi_i, beta_i from the filtered fields
   void deposit_drag(double dt_g);  // end of an interval: its drag reaction onto the gas source
   void finish(double dt_g);  // end of the gas step's intervals: eps_g rate and one gas step
   /// lambda_max = max over cells of B_c / (rho_g eps_g,c) [1/s], B = G T^T beta / V_cell deposited

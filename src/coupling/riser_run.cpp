@@ -493,6 +493,10 @@ class RiserRun {
       }
       s["gas_dt_mean_s"] = nd > 0 ? dts / nd : 0.0;
       s["gas_drag_courant_max"] = lam_dt;
+      // M coupling intervals of K dt per gas step of M K dt (riser.intervals_per_gas_step)
+      s["intervals_per_gas_step"] = spec_.intervals_per_gas_step;
+      s["coupling_interval_mean_s"] = nd > 0 ? dts / nd / spec_.intervals_per_gas_step : 0.0;
+      s["gas_scheme"] = gas::to_string(spec_.gas.scheme);
     }
     const auto c = cost_total();  // the whole run, over its resumed segments
     s["cost_s"] = {{"pairs", c[0]},

@@ -12,7 +12,7 @@ expect_rc 0 "tiny run" -- "$CLI" riser-dem --eps-s 0.01 --out "$TMP/a" --duratio
 expect_json_keys "$TMP/out" eps_s particles gas_cells simulated_time_s averaging_window_s phi fraction_above_S \
   entrainment_kg_m2_s total_entrainment_kg_m2_s slip_velocity_m_s theta_m2_s2 u_gas_m_s steady steady_criterion \
   momentum_balance_error gas_mass_error particle_steps_per_second phi_stderr entrainment_stderr_kg_m2_s \
-  total_entrainment_stderr_kg_m2_s gas_dt_mean_s gas_drag_courant_max
+  total_entrainment_stderr_kg_m2_s gas_dt_mean_s gas_drag_courant_max intervals_per_gas_step coupling_interval_mean_s gas_scheme
 for f in timeseries.csv stats.json summary.json checkpoint.json; do
   checks=$((checks + 1)); [ -s "$TMP/a/$f" ] || { echo "FAIL: $f not written"; fails=$((fails + 1)); }
 done
@@ -23,9 +23,23 @@ assert abs(sum(d["phi"]) + d["fraction_above_S"] - 1) < 1e-12, d["phi"]
 assert d["momentum_balance_error"] < 1e-10, d["momentum_balance_error"]
 assert d["gas_mass_error"] < 1e-12, d["gas_mass_error"]
 assert abs(d["u_gas_m_s"] - 0.515) < 1e-15
-# the gas step: K DEM steps per gas step, at most the stable step; drag Courant number positive
+# the gas step: K DEM steps per gas step, at most the stable step (0.9 of the viscous limit with
+# riser.gas_viscous_safety, the default 0.5); drag Courant number positive
 assert 0 < d["gas_dt_mean_s"] <= 0.9 * 0.5 / (2 * 4 / 3 * 1.8335e-5 / 0.97 * 3 / 128e-6**2) * 1.001, d["gas_dt_mean_s"]
+assert d["intervals_per_gas_step"] == 1 and d["gas_scheme"] == "heun", (d["intervals_per_gas_step"], d["gas_scheme"])
+assert abs(d["coupling_interval_mean_s"] - d["gas_dt_mean_s"]) <= 1e-15 * d["gas_dt_mean_s"]
 assert 0 < d["gas_drag_courant_max"] < 1, d["gas_drag_courant_max"]
+PY
+checks=$((checks + 1))
+# two coupling intervals per gas step: the summary says so and each interval is half the gas step
+# shellcheck disable=SC2086
+expect_rc 0 "tiny run, M = 2" -- "$CLI" riser-dem --eps-s 0.01 --out "$TMP/m2" --duration 0.004 $TINY --set riser.intervals_per_gas_step=2 --json
+python3 - "$TMP/out" <<'PY' || { echo "FAIL: M = 2 keys of the tiny run"; fails=$((fails + 1)); }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["intervals_per_gas_step"] == 2, d["intervals_per_gas_step"]
+assert abs(2 * d["coupling_interval_mean_s"] - d["gas_dt_mean_s"]) <= 1e-15 * d["gas_dt_mean_s"], d
+assert d["momentum_balance_error"] < 1e-10 and d["gas_mass_error"] < 1e-12
 PY
 checks=$((checks + 1))
 # bad input: exit 2, the message names the option, its value and the range; nothing written
