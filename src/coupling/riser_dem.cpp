@@ -162,6 +162,7 @@ struct RiserDem::Impl {
   std::array<std::vector<double>, 3> gu;
   // scratch
   std::vector<double> a, b, c, phi, selfw, field;
+  mutable std::vector<double> rate;     // drag_rate_max(): the deposited coefficients B [kg/(m^3 s)]
   gas::FaceField src;
   double vp = 0;                        // particle volume [m^3]
   int k_last = 0;
@@ -626,7 +627,7 @@ double RiserDem::drag_rate_max() const {
   const auto& m = *impl_;
   const std::size_t n = static_cast<std::size_t>(sys_->size());
   if (m.beta.size() != n || m.transfer.particles() != n) return std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> b;
+  auto& b = m.rate;  // kept between calls: with the drag cap this runs every gas step
   m.transfer.deposit(m.beta, b);  // [kg/(m^3 s)]
   const auto& eps = gas_.eps();
   double lam = 0.0;
