@@ -128,7 +128,9 @@ TEST(Transfer, DepositConservesAndGatherIsItsTranspose) {
 }
 
 // The riser filters its gas fields once per gas step and interpolates them at every coupling
-// interval: the two halves must be the gather, bit for bit, at any positions (a second set too).
+// interval. Each half against its definition, computed here from the filter and the stencils
+// (G f; G A_cf u with A_cf the mean of a cell's two faces; T g = sum of the 27 stencil weights
+// times g), and the gather as the two halves, bit for bit, at two sets of positions.
 TEST(Transfer, FilterOnceThenInterpolateIsTheGatherBitForBit) {
   const auto g = small_grid();
   Transfer t(g, 1.3e-4);
@@ -137,16 +139,28 @@ TEST(Transfer, FilterOnceThenInterpolateIsTheGatherBitForBit) {
   std::vector<double> gc, gf, at, at2;
   t.filter_cells(f, gc);
   t.filter_faces(f, 1, gf);
+  std::vector<double> gc_ref = f, gf_ref(g.size());
+  t.filter().apply(gc_ref);
+  for (std::size_t c = 0; c < g.size(); ++c) gf_ref[c] = 0.5 * (f[c] + f[g.plus(c, 1)]);
+  t.filter().apply(gf_ref);
+  EXPECT_EQ(gc, gc_ref);
+  EXPECT_EQ(gf, gf_ref);
   for (unsigned seed : {5u, 11u}) {
     const auto c = cloud(29, g, seed);
     t.set_positions(c.x.data(), c.y.data(), c.z.data(), c.q.size());
-    t.gather(f, at);
     t.interpolate(gc, at2);
-    ASSERT_EQ(at.size(), c.q.size());
-    for (std::size_t i = 0; i < at.size(); ++i) EXPECT_EQ(at[i], at2[i]);
+    ASSERT_EQ(at2.size(), c.q.size());
+    for (std::size_t i = 0; i < at2.size(); ++i) {
+      const auto st = t.stencil(c.x[i], c.y[i], c.z[i]);
+      double ref = 0.0;
+      for (std::size_t k = 0; k < 27; ++k) ref += st.weight[k] * gc[st.index[k]];
+      EXPECT_NEAR(at2[i], ref, 1e-14 * std::abs(ref));
+    }
+    t.gather(f, at);
+    EXPECT_EQ(at, at2);
     t.gather_face(f, 1, at);
     t.interpolate(gf, at2);
-    for (std::size_t i = 0; i < at.size(); ++i) EXPECT_EQ(at[i], at2[i]);
+    EXPECT_EQ(at, at2);
   }
 }
 
@@ -455,6 +469,7 @@ TEST(RiserDem, GasStepFollowsItsLimitsAndKeysAndTheDragRateIsTheDepositedCoeffic
   }
   sc.set("riser.gas_cfl", 0.5);
   sc.set("riser.gas_viscous_safety", 0.5);
+  sc.set("riser.gas_drag_courant", 0.0);  // the step below follows the stable step alone
   const auto spec = riser_dem_spec(sc, 0);
   EXPECT_EQ(spec.gas.cfl, 0.5);
   EXPECT_EQ(spec.gas.viscous_safety, 0.5);
