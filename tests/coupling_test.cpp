@@ -462,10 +462,10 @@ TEST(RiserDem, GasStepFollowsItsLimitsAndKeysAndTheDragRateIsTheDepositedCoeffic
     // the defaults (docs/theory-riser-dem.md "The gas step"); the rest of the test sets what it
     // needs, so that it holds whatever they are
     const auto d = riser_dem_spec(sc, 0);
-    EXPECT_EQ(d.gas.cfl, 0.5);
-    EXPECT_EQ(d.gas.viscous_safety, 0.5);
-    EXPECT_EQ(d.gas_drag_courant, 0.0);
-    EXPECT_EQ(d.gas.scheme, gas::TimeScheme::Heun);
+    EXPECT_EQ(d.gas.cfl, 1.0);
+    EXPECT_EQ(d.gas.viscous_safety, 1.0);
+    EXPECT_EQ(d.gas_drag_courant, 1.0);
+    EXPECT_EQ(d.gas.scheme, gas::TimeScheme::HeunIncremental);
   }
   sc.set("riser.gas_cfl", 0.5);
   sc.set("riser.gas_viscous_safety", 0.5);

@@ -16,8 +16,8 @@
 //     drag reaction deposited as its momentum source.
 //   Coupling (filter.h, self_response.h; docs/theory-riser-dem.md): one gas step per M coupling
 //     intervals of K DEM steps (M = riser.intervals_per_gas_step, default 1), M K dt <= the gas
-//     stable step (and, with riser.gas_drag_courant > 0, M K dt lambda_max <= that number,
-//     lambda_max the largest drag relaxation rate of the gas). At the start of an interval the gas
+//     stable step (and, with riser.gas_drag_courant > 0 (default 1), M K dt lambda_max <= that
+//     number, lambda_max the largest drag relaxation rate of the gas). At the start of an interval the gas
 //     velocity and solids fraction are gathered at the particles with the filtered kernel and
 //     frozen for the interval; the drag coefficient beta_i is evaluated once per interval, the
 //     drag force beta_i (u_i - v_i) every DEM step. The pressure gradient is gathered at the start
@@ -83,7 +83,7 @@ struct RiserDemSpec {
   double checkpoint_interval_s = 0.05;
   double gas_step_fraction = 0.9;     ///< M K dt <= this * the gas stable step
   int intervals_per_gas_step = 1;     ///< M: coupling intervals (of K DEM steps) per gas step, >= 1
-  double gas_drag_courant = 0.0;      ///< M K dt <= this / lambda_max (the drag Courant limit); 0 = none
+  double gas_drag_courant = 1.0;      ///< M K dt <= this / lambda_max (the drag Courant limit); 0 = none
   int sizes = 5;                      ///< S
   int summary_blocks = 10;
   gas::GridSpec grid;

@@ -41,16 +41,16 @@ void declare_riser_keys(Schema& s) {
             "coupling intervals M per gas step: the gas velocity, solids fraction and drag coefficient are gathered "
             "at the particles M times per gas step and the drag impulses of the M intervals deposited "
             "(docs/theory-riser-dem.md \"The gas step\")", riser);
-  s.real("riser.gas_drag_courant", 0.0, "-", Range::closed(0.0, 1.0),
+  s.real("riser.gas_drag_courant", 1.0, "-", Range::closed(0.0, 1.0),
          "largest drag Courant number lambda_max K dt of a coupling interval (lambda: the gas's drag relaxation "
          "rate, docs/theory-riser-dem.md \"The gas step\"); 0 = no such limit", riser);
-  s.choice("riser.gas_scheme", "heun", {"heun", "euler", "heun_incremental"},
+  s.choice("riser.gas_scheme", "heun_incremental", {"heun", "euler", "heun_incremental"},
            "gas time scheme (src/gas/gas_solver.h): heun (two pressure solves per gas step), euler (one, first order), "
            "heun_incremental (Heun with one pressure solve: its first stage uses the previous pressure)",
            riser);
-  s.real("riser.gas_cfl", 0.5, "-", Range::open_closed(0.0, 1.0),
+  s.real("riser.gas_cfl", 1.0, "-", Range::open_closed(0.0, 1.0),
          "advective Courant number of the gas stable step, cfl / sum_a (max|u_a|/h_a) (src/gas/gas_solver.h)", riser);
-  s.real("riser.gas_viscous_safety", 0.5, "-", Range::open_closed(0.0, 1.0),
+  s.real("riser.gas_viscous_safety", 1.0, "-", Range::open_closed(0.0, 1.0),
          "fraction of the gas's explicit viscous and central-advection limits taken by its stable step "
          "(src/gas/gas_solver.h; benchmarks/results/riser_dem.md \"The gas step's limits\")", riser);
   s.choice("riser.gas_preconditioner", "fft", {"fft", "jacobi", "incomplete_cholesky"},

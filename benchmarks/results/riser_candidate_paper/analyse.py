@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The candidate gas defaults at paper scale against the committed full-depth Figure 4 table.
 
-Reads the *.stats.json beside this script (riser-dem summaries) and reference-data/figure4-dem.csv
-(the old defaults, one replicate per eps_s) and prints the table of README.md: phi_1, phi_2,
+Reads the *.stats.json beside this script (riser-dem summaries) and figure4-dem-old-defaults.csv
+(reference-data/figure4-dem.csv as it was before the switch of the eleventh session: the old
+defaults, one replicate per eps_s) and prints the table of README.md: phi_1, phi_2,
 slip_1, theta_1, the bin-local theta and J_all per run, then the candidate/old ratios per eps_s.
 Run from anywhere: python3 benchmarks/results/riser_candidate_paper/analyse.py
 """
@@ -12,8 +13,7 @@ import math
 import pathlib
 
 here = pathlib.Path(__file__).resolve().parent
-root = here.parents[2]
-rows = [r for r in csv.DictReader(l for l in open(root / "reference-data/figure4-dem.csv") if not l.startswith("#"))]
+rows = [r for r in csv.DictReader(l for l in open(here / "figure4-dem-old-defaults.csv") if not l.startswith("#"))]
 old = {float(r["eps_s"]): r for r in rows}
 
 
@@ -34,7 +34,7 @@ print("|---|---|---|---|---|---|---|---|")
 ratios = {"theta_1": [], "phi_2": [], "slip_1": [], "J_all": []}
 for e in ["0.0075", "0.01", "0.0125", "0.015", "0.0175", "0.02"]:
     r = old[float(e)]
-    print(f"| {e} ({int(r['particles']):,}) | old defaults r0 (reference-data/figure4-dem.csv) | {float(r['phi_1']):.4f} "
+    print(f"| {e} ({int(r['particles']):,}) | old defaults r0 (figure4-dem-old-defaults.csv) | {float(r['phi_1']):.4f} "
           f"[{float(r['phi_1_lo']):.4f}, {float(r['phi_1_hi']):.4f}] | {float(r['phi_2']):.4f} | {float(r['slip_1_m_s']):.4f} | "
           f"{float(r['theta_1_m2_s2']):.3e} | {float(r['theta_local_m2_s2']):.2e} | {float(r['J_total_kg_m2_s']):.3f} |")
     s = load(f"{e}-candidate-r0.stats.json")
