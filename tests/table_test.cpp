@@ -32,6 +32,24 @@ TEST(Table, RoundTripKeepsProvenanceAndTolerances) {
   EXPECT_EQ(back.rows, t.rows);
 }
 
+// The format has no quoting: a text cell with a comma would shift the row's later cells (the
+// figure4_choices.csv label "Eq. 22 from v_a,crit,1,1" did), so adding one is refused.
+TEST(Table, TextCellWithACommaOrLineBreakIsRefused) {
+  Table t;
+  t.add_column("choice", "-");
+  t.add_column("value", "-");
+  try {
+    t.add_text_row({"Eq. 22 from v_a,crit,1,1", "1"});
+    FAIL() << "a comma in a cell was accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("column choice"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(t.add_text_row({"a", "1\n2"}), InvalidParameter);
+  EXPECT_TRUE(t.rows.empty());
+  t.add_text_row({"Eq. 22 from v_a_crit_11", "1"});
+  EXPECT_EQ(Table::parse(t.to_csv(), "mem").rows, t.rows);
+}
+
 TEST(Table, CompareUsesRelativeToleranceWithAbsoluteFloor) {
   const Table ref = sample();
   Table cand = ref;

@@ -57,7 +57,16 @@ void Table::add_row(const std::vector<double>& values) {
   rows.push_back(std::move(cells));
 }
 
-void Table::add_text_row(std::vector<std::string> cells) { rows.push_back(std::move(cells)); }
+void Table::add_text_row(std::vector<std::string> cells) {
+  // The format has no quoting (table.h): a comma or a line break would shift every later cell of
+  // the row, so such a cell is refused where it is added, before anything is written.
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (cells[i].find_first_of(",\n\r") != std::string::npos)
+      throw InvalidParameter("table cell \"" + cells[i] + "\" (row " + std::to_string(rows.size() + 1) + ", column " +
+                             (i < columns.size() ? columns[i].name : std::to_string(i + 1)) +
+                             "): must not contain a comma or a line break");
+  rows.push_back(std::move(cells));
+}
 
 void Table::set_meta(const std::string& key, const std::string& value) {
   for (auto& kv : meta)

@@ -33,7 +33,7 @@ struct Table {
 
   void add_column(std::string name, std::string unit, double rel_tol = 0.0, double abs_tol = 0.0);
   void add_row(const std::vector<double>& values);          ///< formats with shortest round-trip
-  void add_text_row(std::vector<std::string> cells);
+  void add_text_row(std::vector<std::string> cells);  ///< throws InvalidParameter on a comma or line break in a cell
   void set_meta(const std::string& key, const std::string& value);  ///< replaces or appends
   std::string meta_value(const std::string& key) const;             ///< "" if absent
   int column_index(const std::string& name) const;                  ///< -1 if absent

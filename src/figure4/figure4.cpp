@@ -518,7 +518,7 @@ std::vector<Choice> open_choices() {
   return {{"generation split 1/2", "continuum.generation_split=equal"},
           {"gas damping on", "continuum.gas_damping=true"},
           {"no birth/death energy", "continuum.birth_death_energy=none"},
-          {"Eq. 22 from v_a,crit,1,1", "closures.eeff_lower_limit=singlet"},
+          {"Eq. 22 from v_a_crit_11", "closures.eeff_lower_limit=singlet"},
           {"dense drag branch at 0.01", "continuum.drag_branch_at_switch=dense"},
           {"like pairs as printed", "continuum.like_pair_counting=printed"},
           {"no gas weight", "continuum.gas_gravity=none"},
