@@ -24,8 +24,9 @@ assert d["momentum_balance_error"] < 1e-10, d["momentum_balance_error"]
 assert d["gas_mass_error"] < 1e-12, d["gas_mass_error"]
 assert abs(d["u_gas_m_s"] - 0.515) < 1e-15
 # the gas step: K DEM steps per gas step, at most the stable step (0.9 of the viscous limit with
-# riser.gas_viscous_safety, the default 1); drag Courant number positive and below the default
-# cap riser.gas_drag_courant = 1
+# riser.gas_viscous_safety, the default 1); drag Courant number positive and, in this unclustered
+# tiny run, below 1 (the cap riser.gas_drag_courant = 1 uses the coefficients at the gas step's
+# start and the summary those at its end, so a clustered run can report slightly above 1)
 assert 0 < d["gas_dt_mean_s"] <= 0.9 * 1.0 / (2 * 4 / 3 * 1.8335e-5 / 0.97 * 3 / 128e-6**2) * 1.001, d["gas_dt_mean_s"]
 assert d["intervals_per_gas_step"] == 1 and d["gas_scheme"] == "heun_incremental", (d["intervals_per_gas_step"], d["gas_scheme"])
 assert abs(d["coupling_interval_mean_s"] - d["gas_dt_mean_s"]) <= 1e-15 * d["gas_dt_mean_s"]
