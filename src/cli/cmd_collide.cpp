@@ -8,6 +8,8 @@
 #include <memory>
 
 #include "cli/command.h"
+#include "cli/process.h"
+#include "cli/run_folder.h"
 #include "cohesion/capillary_surrogates.h"
 #include "contact/binary_collision.h"
 #include "core/atomic_file.h"
@@ -75,7 +77,7 @@ COHBENCH_COMMAND(collide, "collide", "head-on binary collision: restitution, con
   double v = kDefaultSpeed, rel_tol = 1e-10, vcrit_tol = 1e-6;
   std::string cohesion_on = "on", integrator = "adaptive";
   int steps = 200, points = kDefaultSweepPoints;
-  bool find_vcrit = false, sweep = false;
+  bool find_vcrit = false, sweep = false, overwrite = false;
   p.options().add_options()("v", po::value<double>(&v)->value_name("SPEED"), "impact (relative normal) speed [m/s] (default 0.01)")(
       "cohesion", po::value<std::string>(&cohesion_on)->value_name("on|off"), "capillary cohesion (default on)")(
       "integrator", po::value<std::string>(&integrator)->value_name("NAME"),
@@ -85,7 +87,8 @@ COHBENCH_COMMAND(collide, "collide", "head-on binary collision: restitution, con
       "find-vcrit", po::bool_switch(&find_vcrit), "bisect the critical sticking velocity")(
       "vcrit-tol", po::value<double>(&vcrit_tol)->value_name("TOL"), "relative bracket width of --find-vcrit (default 1e-6)")(
       "sweep", po::bool_switch(&sweep), "tabulate e_eff(v) beside Eq. 23 (writes CSV + gnuplot figure)")(
-      "points", po::value<int>(&points)->value_name("N"), "sweep points (default 40; --quick: 12)");
+      "points", po::value<int>(&points)->value_name("N"), "sweep points (default 40; --quick: 12)")(
+      "overwrite", po::bool_switch(&overwrite), kOverwriteHelp);
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (cohesion_on != "on" && cohesion_on != "off")
@@ -97,6 +100,7 @@ COHBENCH_COMMAND(collide, "collide", "head-on binary collision: restitution, con
   if (f.quick && !vm.count("points")) points = 12;
   require_in_range("--points", points, Range::closed(2, 10000), "-");
   if (find_vcrit && sweep) throw UsageError("--find-vcrit and --sweep are exclusive (--sweep finds v_crit itself)");
+  if (sweep) claim_run_folder(f.out.empty() ? std::string("out/collide") : f.out, RunKind::CollideSweep, overwrite);
 
   const scene::Scene sc = load_scene(f, scene::kShearScene);
   const contact::ContactParams cp = contact::contact_params(sc);
@@ -168,10 +172,7 @@ COHBENCH_COMMAND(collide, "collide", "head-on binary collision: restitution, con
     t.write(out / "collide_sweep.csv");
     write_file_atomic(out / "collide_sweep.gp", sweep_gnuplot());
     bool plotted = false;
-    if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-      const std::string cmd = "cd '" + out.string() + "' && gnuplot collide_sweep.gp >/dev/null 2>&1";
-      plotted = std::system(cmd.c_str()) == 0;
-    }
+    plotted = run_gnuplot(out, "collide_sweep.gp");
     j["e0_no_cohesion"] = e0;
     j["sweep_points"] = points;
     j["max_abs_deviation_from_eq23_e0"] = max_dev;

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/process.h"
+#include "cli/run_folder.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/validate.h"
@@ -78,14 +80,15 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
                  "docs/theory-extraction.md.",
                  f, kOptAll);
   std::vector<std::string> runs;
-  bool no_plot = false;
+  bool no_plot = false, overwrite = false;
   p.options().add_options()("runs", po::value<std::vector<std::string>>(&runs), "RUN_DIR...")(
-      "no-plot", po::bool_switch(&no_plot), "do not run gnuplot");
+      "no-plot", po::bool_switch(&no_plot), "do not run gnuplot")("overwrite", po::bool_switch(&overwrite), kOverwriteHelp);
   p.positional("runs", -1);
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (runs.empty()) throw UsageError("extract needs at least one RUN_DIR (a folder with stats.json)");
   if (f.out.empty()) throw UsageError("extract needs --out DIR");
+  claim_run_folder(f.out, RunKind::Extract, overwrite);  // never into a shear run (docs/conventions.md)
 
   const scene::Scene sc = load_scene(f, scene::kShearScene);
   extraction::ExtractionParams params = extraction::extraction_params(sc);
@@ -113,11 +116,9 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
   write_file_atomic(out / "figure3_paper.gp",
                     extraction::figure3_paper_gnuplot("continuum_inputs.csv", "figure3_paper.png", x.sizes));
   bool plotted = false, plotted_paper = false;
-  if (!no_plot && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    const std::string cmd = "cd '" + out.string() + "' && gnuplot figure3.gp >/dev/null 2>&1";
-    plotted = std::system(cmd.c_str()) == 0;
-    const std::string cmd2 = "cd '" + out.string() + "' && gnuplot figure3_paper.gp >/dev/null 2>&1";
-    plotted_paper = std::system(cmd2.c_str()) == 0;
+  if (!no_plot) {
+    plotted = run_gnuplot(out, "figure3.gp");
+    plotted_paper = run_gnuplot(out, "figure3_paper.gp");
   }
   j["files"] = Json::array({(out / "continuum_inputs.csv").string(), (out / "extract.json").string(),
                             (out / "figure3.gp").string(), (out / "figure3_paper.gp").string()});
@@ -157,10 +158,7 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
     write_file_atomic(out / "impact_speeds.gp", gp);
     j["impact_speed_11"] = arr;
     j["files"].push_back((out / "impact_speeds.csv").string());
-    if (!no_plot && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-      const std::string cmd = "cd '" + out.string() + "' && gnuplot impact_speeds.gp >/dev/null 2>&1";
-      if (std::system(cmd.c_str()) == 0) j["files"].push_back((out / "impact_speeds.png").string());
-    }
+    if (!no_plot && run_gnuplot(out, "impact_speeds.gp")) j["files"].push_back((out / "impact_speeds.png").string());
   }
 
   if (f.json) {

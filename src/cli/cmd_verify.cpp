@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "cli/command.h"
+#include "cli/process.h"
+#include "cli/run_folder.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/table.h"
@@ -80,10 +82,11 @@ std::string run_plot(const Outcome& o, const fs::path& case_out_rel) {
   const fs::path script = fs::path(o.c.source_dir) / "plot.gp";
   if (!fs::exists(script)) return "";
   const fs::path png = case_out / (o.c.id + ".png");
-  const std::string cmd = "cd '" + case_out.string() + "' && gnuplot -e \"casedir='" + case_out.string() +
-                          "'; caseid='" + o.c.id + "'\" '" + script.string() + "' > plot.log 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0 || !fs::exists(png)) return "";
+  // gnuplot runs in the case's folder with an argument vector (no shell); casedir is '.', that
+  // folder, so that no path text ever enters gnuplot's own command language.
+  const bool ok = run_gnuplot(case_out, script.string(), case_out / "plot.log",
+                              {"-e", "casedir='.'; caseid='" + o.c.id + "'"});
+  if (!ok || !fs::exists(png)) return "";
   return png.string();
 }
 
@@ -98,14 +101,14 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
                  "out/verify) with every check and each case's figure. Exit 1 if any case fails.\n"
                  "Depths: --quick (CI, about 2 minutes), default (about 15 minutes), --full (paper scale).",
                  f, kOptJson | kOptOut | kOptSeed | kOptQuick);
-  bool full = false, list = false, no_plots = false;
+  bool full = false, list = false, no_plots = false, overwrite = false;
   std::string filter;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   p.options().add_options()("full", po::bool_switch(&full), "paper-scale runs (hours)")(
       "filter", po::value<std::string>(&filter)->value_name("REGEX"), "run the cases whose id or title matches")(
       "list", po::bool_switch(&list), "list the cases and exit")(
       "jobs", po::value<int>(&jobs)->value_name("N"), "cases run in parallel (default: cores)")(
-      "no-plots", po::bool_switch(&no_plots), "skip gnuplot figures");
+      "no-plots", po::bool_switch(&no_plots), "skip gnuplot figures")("overwrite", po::bool_switch(&overwrite), kOverwriteHelp);
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (f.quick && full) throw UsageError("--quick and --full exclude each other");
@@ -134,6 +137,7 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
   if (cases.empty()) throw InvalidParameter("--filter = '" + filter + "': matches no verification case (see --list)");
 
   const fs::path out = f.out.empty() ? fs::path("out/verify") : fs::path(f.out);
+  claim_run_folder(out, RunKind::Verify, overwrite);
   fs::create_directories(out);
   std::vector<Outcome> outcomes(cases.size());
   std::atomic<std::size_t> next{0}, done{0};

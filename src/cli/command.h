@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -92,6 +93,15 @@ void require_key_range(std::string_view option, double value, std::string_view k
 /// would wrap "-1" to 2^64 - 1); throws InvalidParameter naming the option, the value and the range.
 std::uint64_t parse_uint64_option(std::string_view option, const std::string& text);
 
+/// A --threads N option: N in [0, hardware threads] (0 = the default), hardware threads from
+/// std::thread::hardware_concurrency(); more threads than the machine has would only slow the run
+/// down, so they are refused (InvalidParameter naming the option, the value and the range).
+void require_threads_option(std::string_view option, int threads);
+
+/// A path option written into JSON outputs must be valid UTF-8 (JSON text is UTF-8): refused
+/// before any work otherwise (InvalidParameter naming the option).
+void require_utf8_path(std::string_view option, const std::string& path);
+
 /// The pair options of the kinetic eval models, checked with the ranges of
 /// kinetic::relative_velocity_variance: --theta-i, --theta-j in [0, inf) m^2/s^2, --dof-i, --dof-j in (0, inf).
 void require_pair_theta_options(double theta_i, double theta_j, double dof_i, double dof_j);
@@ -102,6 +112,11 @@ void print_json(const Json& j);
 void print_human(const Json& j);
 /// print_json or print_human depending on flags.json.
 void emit(const Json& j, const CommonFlags& flags);
+/// A computed result must be finite: throws NumericalFailure (exit 3) naming the first number in
+/// `j` (nested keys as "a.b[2]") that is infinite or NaN (JSON would print it as null), e.g. an
+/// overflow of double precision, unless its top-level key is in `may_be_null` (quantities that are
+/// not defined at this input, documented as null in the command's help). `what` names the command.
+void require_finite_result(const Json& j, std::string_view what, std::initializer_list<std::string_view> may_be_null = {});
 
 /// A progress sink drawing "label  45%  ETA 1m20s" on stderr when stderr is a terminal and
 /// --json is off; silent otherwise.

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "cli/command.h"
 #include "core/error.h"
@@ -55,7 +56,11 @@ OptionParser::OptionParser(std::string usage, std::string description, CommonFla
     return [option, what](const std::string& v) { require(!v.empty(), option, "(empty)", what); };
   };
   if (common & kOptOut)
-    add("out", po::value<std::string>(&flags_.out)->value_name("DIR")->notifier(non_empty("--out", "must name a directory")),
+    add("out",
+        po::value<std::string>(&flags_.out)->value_name("DIR")->notifier([non_empty](const std::string& v) {
+          non_empty("--out", "must name a directory")(v);
+          require_utf8_path("--out", v);
+        }),
         "directory for output files");
   if (common & kOptSeed)
     add("seed",
@@ -119,6 +124,39 @@ std::uint64_t parse_uint64_option(std::string_view option, const std::string& te
   return v;
 }
 
+void require_threads_option(std::string_view option, int threads) {
+  const unsigned hw = std::thread::hardware_concurrency();
+  const int max_threads = hw == 0 ? 4096 : static_cast<int>(hw);
+  require_in_range(option, threads, Range::at_least(0));
+  if (threads > max_threads)  // refused, not capped: the user asked for something the machine cannot give
+    require_in_range(option, threads, Range::closed(0, max_threads),
+                     "(0 = default; at most the " + std::to_string(max_threads) + " hardware threads of this machine)");
+}
+
+void require_utf8_path(std::string_view option, const std::string& path) {
+  // Well-formed UTF-8 (RFC 3629): no overlong forms, no surrogates, nothing above U+10FFFF.
+  const auto* s = reinterpret_cast<const unsigned char*>(path.data());
+  const std::size_t n = path.size();
+  bool ok = true;
+  for (std::size_t i = 0; i < n && ok;) {
+    const unsigned c = s[i];
+    std::size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c >= 0xE0 && c <= 0xEF) { len = 3; if (c == 0xE0) lo = 0xA0; if (c == 0xED) hi = 0x9F; }
+    else if (c >= 0xF0 && c <= 0xF4) { len = 4; if (c == 0xF0) lo = 0x90; if (c == 0xF4) hi = 0x8F; }
+    else { ok = false; break; }
+    if (i + len > n) { ok = false; break; }
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned b = s[i + k];
+      if (b < (k == 1 ? lo : 0x80u) || b > (k == 1 ? hi : 0xBFu)) ok = false;
+    }
+    i += len;
+  }
+  if (!ok) throw InvalidParameter(std::string(option) + ": the path is not valid UTF-8 (the JSON outputs record it, and JSON text is UTF-8)");
+}
+
 void require_pair_theta_options(double theta_i, double theta_j, double dof_i, double dof_j) {
   require_in_range("--theta-i", theta_i, Range::non_negative(), "m^2/s^2");
   require_in_range("--theta-j", theta_j, Range::non_negative(), "m^2/s^2");
@@ -140,6 +178,30 @@ void print_human(const Json& j) {
     if (it->is_string()) std::cout << it->get<std::string>();
     else std::cout << it->dump();
     std::cout << "\n";
+  }
+}
+
+namespace {
+void check_finite(const Json& j, const std::string& name, std::string_view what) {
+  if (j.is_number_float()) {
+    const double x = j.get<double>();
+    if (!std::isfinite(x))
+      throw NumericalFailure(std::string(what) + ": " + name + " = " + format_number(x) +
+                             " is not a finite number (the inputs overflow double precision or leave the "
+                             "model's domain); no result is printed");
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) check_finite(*it, name.empty() ? it.key() : name + "." + it.key(), what);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) check_finite(j[i], name + "[" + std::to_string(i) + "]", what);
+  }
+}
+}  // namespace
+
+void require_finite_result(const Json& j, std::string_view what, std::initializer_list<std::string_view> may_be_null) {
+  if (!j.is_object()) return check_finite(j, "result", what);
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (std::find(may_be_null.begin(), may_be_null.end(), it.key()) != may_be_null.end()) continue;
+    check_finite(*it, it.key(), what);
   }
 }
 
