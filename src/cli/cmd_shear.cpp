@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/interrupt.h"
+#include "cli/run_folder.h"
 #include "core/error.h"
 #include "core/validate.h"
 #include "dem/shear_run.h"
@@ -55,7 +57,11 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       "time). `--resume DIR` continues a killed run from its checkpoint and reproduces the uninterrupted run\n"
       "bit for bit. The summary temperature is the particle theta averaged over the second half of the\n"
       "last shear interval (of the run for a constant --rate), stderr from block averages.\n"
-      "--quick: 64 particles, one oscillation of 2 x 2 ms (seconds of CPU).",
+      "--quick: 64 particles, one oscillation of 2 x 2 ms (seconds of CPU).\n"
+      "DIR must not hold another run (docs/conventions.md, \"Run folders\"): a finished or unfinished shear run\n"
+      "there is refused unless --resume DIR continues it or --overwrite replaces it. SIGINT or SIGTERM (Ctrl-C)\n"
+      "finishes the current sample, writes checkpoint.json, prints how to resume and exits 130 or 143.\n"
+      "--threads N: at most the machine's hardware threads (more are refused).",
       f, kOptAll);
   // No sentinel defaults: whether an option was given is vm.count(name), and every given value is
   // range-checked (the scene key's range where it sets one) before anything runs or is written.
@@ -64,6 +70,7 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
   double rate = 0, duration = 0, snapshots = 0;
   std::string protocol, cohesion, resume;
   int threads = 0;
+  bool overwrite = false;
   p.options().add_options()("replicate", po::value<int>(&replicate)->value_name("K"),
                             "replicate index (the engine seed is derived from --seed and K)")(
       "oscillations", po::value<long long>(&oscillations)->value_name("N"), "oscillations (shear.oscillations)")(
@@ -76,6 +83,7 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
       "write extended-XYZ particle snapshots (OVITO/ParaView) every SECONDS of simulated time")(
       "threads", po::value<int>(&threads)->value_name("N"), "OpenMP threads for the engine (0 = default)")(
       "resume", po::value<std::string>(&resume)->value_name("DIR"), "continue the run saved in DIR/checkpoint.json")(
+      "overwrite", po::bool_switch(&overwrite), kOverwriteHelp)(
       "stop-after-steps", po::value<long long>(&stop_after)->value_name("STEPS"),
       "testing: stop (as if killed) after the first checkpoint at or after STEPS steps");
   po::variables_map vm;
@@ -86,12 +94,14 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
   if (given("rate")) require_key_range("--rate", rate, "shear.rates");
   if (given("duration")) require_key_range("--duration", duration, "shear.durations");
   if (given("snapshots")) require_key_range("--snapshots", snapshots, "shear.snapshot_interval");
-  if (given("threads")) require_in_range("--threads", threads, Range::at_least(0));
+  if (given("threads")) require_threads_option("--threads", threads);
   if (given("stop-after-steps")) require_in_range("--stop-after-steps", static_cast<double>(stop_after), Range::at_least(0));
   if (given("cohesion") && cohesion != "on" && cohesion != "off")
     throw InvalidParameter("--cohesion = " + cohesion + ": must be on or off");
   if (given("resume")) {
     require(!resume.empty(), "--resume", "(empty)", "must name the run directory");
+    require_utf8_path("--resume", resume);
+    if (overwrite) throw UsageError("--resume DIR continues the saved run; do not give --overwrite");
     // A resumed run continues with the scene, seed and replicate saved in its checkpoint: an option
     // that would change them is refused instead of being silently ignored.
     for (const char* o : {"replicate", "oscillations", "rate", "duration", "protocol", "cohesion", "snapshots",
@@ -104,6 +114,8 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
 
   dem::ShearRunOptions opt;
   opt.threads = threads;
+  InterruptGuard interrupt;
+  opt.stop = &interrupt;
   opt.stop_after_steps = given("stop-after-steps") ? stop_after : -1;
   TtyProgress progress(progress_wanted(f));
   dem::ShearRunResult r;
@@ -140,12 +152,17 @@ COHBENCH_COMMAND(shear, "shear", "DEM of oscillating shear flow: time series, ev
     if (given("cohesion")) sc.set("cohesion.enabled", cohesion == "on", "--cohesion");
     if (given("snapshots")) sc.set("shear.snapshot_interval", snapshots, "--snapshots");
     sc.validate();
+    claim_run_folder(f.out, RunKind::Shear, overwrite, "--out", "--resume");
     opt.out_dir = f.out;
     opt.seed = f.seed;
     opt.replicate = replicate;
     r = dem::run_shear(sc, opt, progress.enabled() ? &progress : nullptr);
   }
   progress.finish();
+  if (r.interrupted) {
+    const std::string dir = given("resume") ? resume : f.out;
+    return report_interrupted(interrupt, dir, "cohbench shear --resume " + shell_quote_for_display(dir));
+  }
   Json summary = r.summary;
   summary["finished"] = r.finished;
   emit(summary, f);

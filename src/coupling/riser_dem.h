@@ -54,6 +54,7 @@
 
 #include "core/json.h"
 #include "core/progress.h"
+#include "core/stop.h"
 #include "core/rng.h"
 #include "coupling/riser_collisions.h"
 #include "dem/system.h"
@@ -203,11 +204,15 @@ struct RiserDemOptions {
   /// Testing seam: stop (as if killed) after the first checkpoint at or after this time [s]; < 0 = off.
   double stop_after_s = -1;
   double snapshot_interval_s = 0;  ///< > 0: particle (extended XYZ) and gas (VTK) snapshots
+  /// Polled after every gas step: when it asks to stop, the run writes a checkpoint at that step
+  /// and returns unfinished with `interrupted` set (resume_riser_dem continues it bit for bit).
+  const StopSignal* stop = nullptr;
 };
 
 struct RiserDemResult {
   Json stats, summary;
   bool finished = false;
+  bool interrupted = false;  ///< stopped by opt.stop; the checkpoint holds the state at the stop
 };
 
 /// A fresh run of the riser scene (random non-overlapping positions, particles and gas at rest).

@@ -271,6 +271,15 @@ class RiserRun {
           return r;
         }
       }
+      if (stop_requested(opt_.stop)) {  // the step is done: checkpoint it and return unfinished
+        wall_ = wall_before_ + std::chrono::duration<double>(Clock::now() - t0).count();
+        checkpoint(false);
+        write_series();
+        RiserDemResult r;
+        r.finished = false;
+        r.interrupted = true;
+        return r;
+      }
       if (progress != nullptr) report_progress(progress, std::min(1.0, t / spec_.duration_s), "riser-dem");
     }
     wall_ = wall_before_ + std::chrono::duration<double>(Clock::now() - t0).count();

@@ -13,6 +13,7 @@
 #include "cohesion/capillary_bridge.h"
 #include "cohesion/capillary_surrogates.h"
 #include "dem/pair_law.h"
+#include "dem/placement.h"
 #include "dem/system.h"
 #include "scene/scene.h"
 
@@ -29,7 +30,7 @@ std::vector<Particle> random_particles(const DemConfig& cfg, const InitialState&
   const int n = init.particles;
   const double phi = n * constants::kPi / 6.0 * d * d * d / (lx * ly * lz);
   // Random sequential addition jams near 0.38; refuse clearly well before.
-  require_in_range("solids fraction N pi d^3 / (6 V_box)", phi, Range::open(0.0, 0.35), "-");
+  require_in_range("solids fraction N pi d^3 / (6 V_box)", phi, Range::open(0.0, kMaxPlacementSolidsFraction), "-");
   Rng pos_rng = make_rng(seed, 0x504f53ULL);  // "POS"
   Rng vel_rng = make_rng(seed, 0x56454cULL);  // "VEL"
   std::uniform_real_distribution<double> u01(0.0, 1.0);

@@ -156,15 +156,22 @@ class ShearRun {
 
   ShearRunResult run(ProgressSink* progress) {
     const auto wall0 = Clock::now();
+    wall0_ = wall0;
+    running_ = true;
     const std::int64_t steps0 = sys_.steps();
     const std::int64_t K = plan_.sample_steps;
     if (sys_.steps() < plan_.total_steps && (run_commits_.empty() || run_commits_.back() != build_commit()))
       run_commits_.push_back(build_commit());  // this build advances the run
-    bool stopped = false;
+    bool stopped = false, interrupted = false;
     if (samples_ == 0) sample();  // t = 0: the initial partition (no statistics yet, see sample())
     while (sys_.steps() + K <= plan_.total_steps) {
       sys_.run(K);
       sample();
+      if (stop_requested(opt_.stop)) {  // the whole state is at a sample boundary: checkpoint it
+        checkpoint(false);
+        stopped = interrupted = true;
+        break;
+      }
       if (samples_ % plan_.checkpoint_every == 0) {
         checkpoint(false);
         if (opt_.stop_after_steps >= 0 && sys_.steps() >= opt_.stop_after_steps) {
@@ -176,10 +183,12 @@ class ShearRun {
     }
     if (!stopped && sys_.steps() < plan_.total_steps) sys_.run(plan_.total_steps - sys_.steps());  // unsampled tail
     wall_s_ += std::chrono::duration<double>(Clock::now() - wall0).count();
+    running_ = false;
     const std::int64_t steps_now = sys_.steps() - steps0;
     const double wall_now = std::chrono::duration<double>(Clock::now() - wall0).count();
     ShearRunResult r;
     r.finished = !stopped;
+    r.interrupted = interrupted;
     r.stats = stats_json();
     r.summary = summary_json(steps_now, wall_now);
     if (r.finished) {
@@ -430,7 +439,8 @@ class ShearRun {
     j["replicate"] = opt_.replicate;
     j["samples"] = samples_;
     j["cumulative"] = cum_;
-    j["wall_s"] = wall_s_;
+    // the wall time of every process so far, this one's up to now (a killed run keeps it)
+    j["wall_s"] = running_ ? wall_s_ + std::chrono::duration<double>(Clock::now() - wall0_).count() : wall_s_;
     j["run_commits"] = run_commits_;
     j["dem"] = dem_state_to_json(sys_.state());
     j["events"] = tracker_.state();
@@ -489,7 +499,9 @@ class ShearRun {
   Agglomerates agg_;
   UnionFind uf_;
   std::array<std::uint64_t, 4> cum_{};  // agglomerations, breakages, rebounds, restructurings
-  double wall_s_ = 0;
+  double wall_s_ = 0;  ///< wall time of the processes before this run() (and of it, once it ended)
+  Clock::time_point wall0_{};
+  bool running_ = false;
   bool resumed_ = false;
 };
 

@@ -27,6 +27,7 @@
 
 #include "core/json.h"
 #include "core/progress.h"
+#include "core/stop.h"
 #include "core/rng.h"
 #include "scene/scene.h"
 
@@ -40,12 +41,16 @@ struct ShearRunOptions {
   /// Testing seam for restart: stop (as if killed) right after the checkpoint at or after this
   /// many steps; < 0 = run to the end.
   std::int64_t stop_after_steps = -1;
+  /// Polled after every sample: when it asks to stop, the run writes a checkpoint at that sample
+  /// and returns unfinished with `interrupted` set (resume_shear continues it bit for bit).
+  const StopSignal* stop = nullptr;
 };
 
 struct ShearRunResult {
   Json stats;      ///< the stats.json object
   Json summary;    ///< the `--json` summary object
   bool finished = false;
+  bool interrupted = false;  ///< stopped by opt.stop; the checkpoint holds the state at the stop
 };
 
 /// A fresh replicate of the scene (oscillating-shear keys). Throws InvalidParameter on bad input,
