@@ -9,8 +9,11 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/process.h"
+#include "cli/run_folder.h"
 #include "core/error.h"
 #include "core/validate.h"
+#include "continuum/riser_model.h"
 #include "figure4/figure4.h"
 #include "scene/scene.h"
 
@@ -45,7 +48,7 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
       "error J_continuum/J_DEM - 1, the ratio continuum/DEM of each phi_i and J_i with the DEM's 95 %\n"
       "interval, and the fraction of DEM particles in agglomerates above S (the continuum has none).",
       f, kOptAll);
-  bool full = false, no_plots = false, collisions = false;
+  bool full = false, no_plots = false, collisions = false, overwrite = false;
   std::string inputs;
   int replicates = 1, jobs = 0, samples = 200;
   std::vector<double> eps;
@@ -59,15 +62,19 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
       "samples of the inputs' 95 % intervals pushed through the continuum (default 200; 0: none)")("no-plots", po::bool_switch(&no_plots), "skip figure4.gp and the PNGs")(
       "collisions", po::bool_switch(&collisions),
       "track the DEM runs' collisions (riser.collision_tracking) and write figure4_collisions.csv: their "
-      "outcomes, impact speeds and rates against Eqs. 17-19 and 26");
+      "outcomes, impact speeds and rates against Eqs. 17-19 and 26")("overwrite", po::bool_switch(&overwrite), kOverwriteHelp);
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (f.out.empty()) throw UsageError("figure4 needs --out DIR");
+  claim_run_folder(f.out, RunKind::Figure4, overwrite);  // its own DEM runs under DIR/dem are reused
   if (f.quick && full) throw UsageError("figure4: give at most one of --quick and --full");
   if (vm.count("replicates")) require_in_range("--replicates", replicates, Range::closed(1, 1000));
   if (vm.count("input-samples")) require_in_range("--input-samples", samples, Range::closed(0, 100000));
   if (vm.count("jobs")) require_in_range("--jobs", jobs, Range::closed(0, 4096));
-  for (double e : eps) require_in_range("--eps-s", e, Range::open(0.0, 0.64));
+  for (double e : eps) {
+    require_in_range("--eps-s", e, Range::open(0.0, 0.64));
+    continuum::require_continuum_solids_fraction("--eps-s", e);
+  }
   scene::Scene sc = load_scene(f, scene::kRiserScene);
   std::vector<std::string> user;
   for (const char* k : {"riser.width", "riser.height", "riser.duration", "riser.averaging_start", "riser.output_interval",
@@ -88,10 +95,8 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   const figure4::Result r = figure4::run(sc, o, user, progress.enabled() ? &progress : nullptr);
   progress.finish();
   // the library writes figure4.gp; the CLI runs gnuplot (as riser-continuum does)
-  if (o.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    const std::string cmd = "cd '" + f.out + "' && gnuplot figure4.gp >/dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) throw NumericalFailure("figure4: gnuplot failed on " + f.out + "/figure4.gp");
-  }
+  if (o.plots && !gnuplot_program().empty() && !run_gnuplot(f.out, "figure4.gp"))
+    throw NumericalFailure("figure4: gnuplot failed on " + (std::filesystem::path(f.out) / "figure4.gp").string());
   if (f.json) {
     print_json(figure4::to_json(r));
     return kExitOk;

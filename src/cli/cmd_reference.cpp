@@ -1,4 +1,5 @@
 // `cohbench reference list | regenerate` — the one documented way to (re)make reference-data/.
+#include <algorithm>
 #include <iostream>
 #include <regex>
 
@@ -31,6 +32,10 @@ COHBENCH_COMMAND(reference, "reference", "list or regenerate the reference-data 
   } catch (const std::regex_error&) {
     throw InvalidParameter("--only = '" + only + "': must be a valid regular expression");
   }
+  const auto generators = verify::registered_references();
+  if (!only.empty() &&
+      std::none_of(generators.begin(), generators.end(), [&](const auto& g) { return std::regex_search(g.name, re); }))
+    throw InvalidParameter("--only = '" + only + "': matches no reference generator (see `cohbench reference list`)");
   const std::string out = f.out.empty() ? std::string(COHBENCH_SOURCE_DIR) + "/reference-data" : f.out;
   Json j{{"generators", Json::array()}};
   for (const auto& g : verify::registered_references()) {

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/process.h"
+#include "cli/run_folder.h"
 #include "continuum/inputs_table.h"
 #include "continuum/riser_solver.h"
 #include "core/atomic_file.h"
@@ -123,13 +125,14 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
   double eps = -1;
   bool sweep = false;
   std::string solver_name = "auto";
-  bool cross = false;
+  bool cross = false, overwrite = false;
   p.options().add_options()("inputs", po::value<std::string>(&inputs)->value_name("TABLE"), "continuum-inputs CSV")(
       "eps-s", po::value<double>(&eps)->value_name("X"), "one total solids fraction in (0, 0.64)")(
       "sweep", po::bool_switch(&sweep), "run the eps_s sweep (riser.solids_fraction_sweep)")(
       "solver", po::value<std::string>(&solver_name)->value_name("steady|transient|auto"),
       "steady-state path (default auto: direct solve, transient fallback)")(
-      "cross-check", po::bool_switch(&cross), "also integrate the transient and check it reaches the same root");
+      "cross-check", po::bool_switch(&cross), "also integrate the transient and check it reaches the same root")(
+      "overwrite", po::bool_switch(&overwrite), kOverwriteHelp);
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
   if (inputs.empty()) throw UsageError("riser-continuum needs --inputs TABLE (e.g. reference-data/sample-continuum-inputs.csv)");
@@ -140,8 +143,13 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
   scene::Scene sc = load_scene(f, scene::kRiserScene);
   if (!sweep) {
     require_in_range("--eps-s", eps, Range::open(0.0, 0.64));
+    continuum::require_continuum_solids_fraction("--eps-s", eps);
     sc.set("riser.solids_fraction", eps, "--eps-s");
+  } else {
+    for (double e : sc.reals("riser.solids_fraction_sweep"))
+      continuum::require_continuum_solids_fraction("riser.solids_fraction_sweep element", e);
   }
+  if (!f.out.empty()) claim_run_folder(f.out, RunKind::RiserContinuum, overwrite);
   const continuum::RiserParams params = continuum::riser_params(sc);
   const continuum::ContinuumInputs in = continuum::read_continuum_inputs(inputs, params.sizes);
   const std::vector<double> eps_values = sweep ? sc.reals("riser.solids_fraction_sweep") : std::vector<double>{eps};
@@ -171,10 +179,8 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
     t.write(dir / "riser_continuum_sweep.csv");
     const auto [lo, hi] = std::minmax_element(eps_values.begin(), eps_values.end());
     write_file_atomic(dir / "figure4_continuum.gp", figure4_script(params.sizes, *lo, *hi));
-    if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-      const std::string cmd = "cd '" + dir.string() + "' && gnuplot figure4_continuum.gp";
-      if (std::system(cmd.c_str()) != 0) std::cerr << "warning: gnuplot failed on " << (dir / "figure4_continuum.gp") << "\n";
-    }
+    if (!gnuplot_program().empty() && !run_gnuplot(dir, "figure4_continuum.gp"))
+      std::cerr << "warning: gnuplot failed on " << (dir / "figure4_continuum.gp").string() << "\n";
   }
   if (f.json) {
     if (sweep) {

@@ -67,6 +67,11 @@ COHBENCH_EVAL_MODEL(capillary, "capillary", "capillary bridge force F(D), Eqs. 2
   j["surrogate"] = cohesion::surrogate_kind_name(table.kind());
   j["surrogate_force_N"] = table.force(d);
   j["surrogate_cohesive_energy_J"] = table.cohesive_energy();
+  if (regime == "ruptured")  // no bridge: its geometry is undefined (null)
+    require_finite_result(j, "eval capillary", {"beta_rad", "a1_m", "a2_m", "geometry_separation_m", "eq5_residual",
+                                                 "rupture_beta_rad"});
+  else
+    require_finite_result(j, "eval capillary");
   emit(j, f);
   return kExitOk;
 }

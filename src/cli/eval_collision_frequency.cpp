@@ -40,6 +40,7 @@ COHBENCH_EVAL_MODEL(collision_frequency, "collision-frequency", "collision frequ
          {"sigma2", s2},
          {"kernel_m3_s", kinetic::collision_kernel(d, g0, s2, like)},
          {"like_pair", like}};
+  require_finite_result(j, "eval collision-frequency");
   emit(j, f);
   return kExitOk;
 }

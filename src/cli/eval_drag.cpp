@@ -39,13 +39,10 @@ COHBENCH_EVAL_MODEL(drag, "drag", "BSO/Hill-Koch-Ladd drag F(phi, Re), K_g,i (Ap
     require_in_range("--slip", slip, Range{}, "m/s");  // any finite slip (its magnitude enters Re)
   }
   Json j;
-  double rho_g = NAN, mu_g = NAN;
-  if (from_slip) {
-    const scene::Scene sc = load_scene(f, scene::kRiserScene);
-    rho_g = sc.real("gas.density");
-    mu_g = sc.real("gas.viscosity");
-    re = kinetic::bso_reynolds(rho_g, mu_g, phi, slip, d);
-  }
+  // The scene is read (and --scene/--set checked) whichever form is used, as every eval model does.
+  const scene::Scene sc = load_scene(f, scene::kRiserScene);
+  const double rho_g = sc.real("gas.density"), mu_g = sc.real("gas.viscosity");
+  if (from_slip) re = kinetic::bso_reynolds(rho_g, mu_g, phi, slip, d);
   const kinetic::BsoDrag r = kinetic::bso_drag(phi, re);
   j["F"] = r.F;
   j["F0"] = r.F0;  // null (NaN) where unused
@@ -65,6 +62,7 @@ COHBENCH_EVAL_MODEL(drag, "drag", "BSO/Hill-Koch-Ladd drag F(phi, Re), K_g,i (Ap
   } else {
     j["re"] = re;
   }
+  require_finite_result(j, "eval drag", {"F0", "F1"});
   emit(j, f);
   return kExitOk;
 }

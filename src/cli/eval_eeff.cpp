@@ -50,6 +50,7 @@ COHBENCH_EVAL_MODEL(eeff, "eeff", "mean effective restitution <e_eff> (Eqs. 22-2
          {"lower_limit_m_s", lower},
          {"e_eff_mean_quadrature", quad},
          {"quadrature_abs_err", err}};
+  require_finite_result(j, "eval eeff");
   emit(j, f);
   return kExitOk;
 }

@@ -47,6 +47,7 @@ COHBENCH_EVAL_MODEL(hertz, "hertz", "Hertz normal contact force with delta^1/4 d
     j["max_overlap_m"] = contact::hertz_max_overlap(hp, v);
     j["contact_time_prefactor"] = contact::hertz_contact_time_prefactor();
   }
+  require_finite_result(j, "eval hertz");
   emit(j, f);
   return kExitOk;
 }

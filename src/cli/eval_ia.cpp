@@ -83,6 +83,7 @@ COHBENCH_EVAL_MODEL(ia, "ia", "Iddir-Arastoopour homogeneous closures g0, F_D co
          {"kinetic_pressure", h.kinetic_pressure},
          {"series_x", matrix(h.truncation_x)},
          {"r_series", mode}};
+  require_finite_result(j, "eval ia");
   emit(j, f);
   return kExitOk;
 }

@@ -33,6 +33,7 @@ COHBENCH_EVAL_MODEL(success, "success", "success factors psi_a, psi_b of Eqs. 18
          {"psi_b", kinetic::psi_breakage(v, s2)},
          {"log_psi_b", kinetic::log_psi_breakage(v, s2)},
          {"v_crit", v}};
+  require_finite_result(j, "eval success");
   emit(j, f);
   return kExitOk;
 }

@@ -57,7 +57,16 @@ void validate(const RiserParams& p) {
   require_in_range("RiserParams.steady_tol", p.steady_tol, Range::open(0.0, 1.0));
   require_in_range("RiserParams.check_interval", p.check_interval, Range::positive(), "s");
   require_in_range("RiserParams.max_time", p.max_time, Range::positive(), "s");
+  require_in_range("RiserParams.max_steps", static_cast<double>(p.max_steps), Range::closed(1, 1e12));
   require_in_range("RiserParams.initial_dt", p.initial_dt, Range::positive(), "s");
+}
+
+void require_continuum_solids_fraction(std::string_view option, double eps_s) {
+  if (Range::open_closed(0.0, kContinuumMaxSolidsFraction).contains(eps_s)) return;
+  throw InvalidParameter(std::string(option) + " = " + format_number(eps_s) + ": must be in (0, " +
+                         format_number(kContinuumMaxSolidsFraction) +
+                         "] for the continuum riser (its kinetic-theory closures have no frictional stress, "
+                         "which dominates denser flows; docs/theory-riser.md)");
 }
 
 RiserParams riser_params(const scene::Scene& sc) {
@@ -79,6 +88,7 @@ RiserParams riser_params(const scene::Scene& sc) {
   p.steady_tol = sc.real("continuum.steady_tol");
   p.check_interval = sc.real("continuum.check_interval");
   p.max_time = sc.real("continuum.max_time");
+  p.max_steps = sc.integer("continuum.max_steps");
   p.initial_dt = sc.real("continuum.initial_dt");
   p.empty_size_weight = sc.real("continuum.empty_size_weight");
   p.gas_damping = sc.boolean("continuum.gas_damping");

@@ -32,6 +32,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "continuum/inputs_table.h"
@@ -95,8 +96,21 @@ struct RiserParams {
   double steady_tol = 1e-6;            ///< steady when residual < this (see steady_residual) (0, 1)
   double check_interval = 0.02;        ///< simulated time between residual checks [s] > 0
   double max_time = 200.0;             ///< give up (not steady) after this simulated time [s] > 0
+  /// give up (not steady) after this many stepper steps, accepted + rejected, a bound that does not
+  /// depend on the machine's speed [1, 1e12]
+  long long max_steps = 2000000;
   double initial_dt = 1e-6;            ///< first trial step [s] > 0
 };
+/// The largest total solids fraction the continuum riser accepts [-]. Its kinetic-theory closures
+/// (Eqs. 17-21, App. B) are collisional only: they carry no frictional, enduring-contact stress,
+/// which takes over in dense flows (MFiX, for one, switches its frictional stress on above a solids
+/// fraction of 0.5 by default, EPS_F_MIN). Beyond this bound the model is outside its validity and
+/// its transient crawls (steps of microseconds); docs/theory-riser.md.
+inline constexpr double kContinuumMaxSolidsFraction = 0.5;
+
+/// Refuses (InvalidParameter naming `option`) an eps_s outside (0, kContinuumMaxSolidsFraction].
+void require_continuum_solids_fraction(std::string_view option, double eps_s);
+
 /// Throws InvalidParameter naming the field, value and range.
 void validate(const RiserParams& p);
 /// Builds RiserParams from a scene (keys particle.*, gas.*, riser.*, closures.*, continuum.*).

@@ -227,7 +227,7 @@ struct TransientRun {
   bool advance_until(double tol, ProgressSink* progress) {
     const RiserParams& p = rhs.params();
     const double p_scale = p.rho_s * p.eps_s * std::max(p.gravity, 1.0);
-    while (t < p.max_time && !(residual < tol)) {
+    while (t < p.max_time && total.steps + total.rejected < p.max_steps && !(residual < tol)) {
       const double t1 = std::min(t + p.check_interval, p.max_time);
       const IntegrationStats st = integrate_adaptive(rhs, p.stepper, p.abs_tol, p.rel_tol, z, t, t1, dt);
       total.steps += st.steps;
@@ -239,18 +239,29 @@ struct TransientRun {
       rhs(z.data(), dz.data(), t);
       residual = rhs.steady_residual(z.data(), dz.data());
       max_momentum = std::max(max_momentum, std::abs(rhs.total_momentum(z.data())) / (p_scale * t));
-      report_progress(progress, std::min(1.0, std::log10(1.0 + 1.0 / residual) / std::log10(1.0 + 1.0 / p.steady_tol)),
-                      "riser eps_s = " + format_number(p.eps_s));
+      // the larger of the residual's progress towards tol and the used share of the bounds
+      const double by_residual = std::log10(1.0 + 1.0 / residual) / std::log10(1.0 + 1.0 / p.steady_tol);
+      const double by_bound = std::max(t / p.max_time, static_cast<double>(total.steps + total.rejected) /
+                                                           static_cast<double>(p.max_steps));
+      report_progress(progress, std::min(1.0, std::max(by_residual, by_bound)),
+                      "transient eps_s " + format_number(p.eps_s) + " t " + format_number(std::round(t * 100) / 100) + " s");
     }
     return residual < tol;
   }
 
   RiserResult finish() const {
     const RiserParams& p = rhs.params();
-    if (!(residual < p.steady_tol))
+    if (!(residual < p.steady_tol)) {
+      const long long steps = total.steps + total.rejected;
+      if (steps >= p.max_steps && t < p.max_time)
+        throw NumericalFailure("riser eps_s = " + format_number(p.eps_s) + ": no steady state after " +
+                               std::to_string(steps) + " steps (continuum.max_steps " + std::to_string(p.max_steps) +
+                               "), at t = " + format_number(t) + " s (residual " + format_number(residual) +
+                               " >= continuum.steady_tol " + format_number(p.steady_tol) + "); raise continuum.max_steps");
       throw NumericalFailure("riser eps_s = " + format_number(p.eps_s) + ": no steady state by t = " +
                              format_number(p.max_time) + " s (residual " + format_number(residual) +
                              " >= continuum.steady_tol " + format_number(p.steady_tol) + "); raise continuum.max_time");
+    }
     RiserResult r = outputs_from_state(rhs, z);
     r.steady = true;
     r.time_to_steady = t;
@@ -774,7 +785,8 @@ std::vector<RiserResult> solve_sweep(const RiserParams& params, const ContinuumI
       RiserParams p = params;
       p.eps_s = eps_values[static_cast<std::size_t>(k)];
       const RiserRhs rhs(p, inputs);
-      out[static_cast<std::size_t>(k)] = solve_steady(rhs, opts, nullptr);
+      // one run: its own progress (the transient's time); several: one tick per finished run
+      out[static_cast<std::size_t>(k)] = solve_steady(rhs, opts, n == 1 ? progress : nullptr);
     } catch (...) {
       errors[static_cast<std::size_t>(k)] = std::current_exception();
     }

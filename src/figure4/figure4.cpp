@@ -19,6 +19,7 @@
 
 #include "continuum/inputs_table.h"
 #include "continuum/riser_solver.h"
+#include "dem/placement.h"
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
@@ -581,6 +582,11 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   const std::vector<double> eps = opt.eps_values.empty() ? depth.reals("riser.solids_fraction_sweep") : opt.eps_values;
   for (std::size_t q = 0; q < eps.size(); ++q) {
     require_in_range("--eps-s", eps[q], Range::open(0.0, 0.64));
+    continuum::require_continuum_solids_fraction("--eps-s", eps[q]);  // the continuum side runs at every eps_s
+    if (!(eps[q] < dem::kMaxPlacementSolidsFraction))  // and the DEM side, placed at random
+      throw InvalidParameter("--eps-s = " + format_number(eps[q]) + ": must be in (0, " +
+                             format_number(dem::kMaxPlacementSolidsFraction) +
+                             ") for the DEM riser (random sequential addition of the particles jams near 0.38)");
     // one run folder per eps_s: a repeated value would have two workers write the same run
     if (std::find(eps.begin(), eps.begin() + static_cast<std::ptrdiff_t>(q), eps[q]) != eps.begin() + static_cast<std::ptrdiff_t>(q))
       throw InvalidParameter("--eps-s = " + format_number(eps[q]) + ": given twice; each eps_s must appear once");

@@ -86,6 +86,9 @@ void declare_riser_keys(Schema& s) {
          "steady state when the residual (largest relative rate of change, docs/theory-riser.md) is below this", riser);
   s.real("continuum.check_interval", 0.02, "s", Range::positive(), "simulated time between steady-state residual checks", riser);
   s.real("continuum.max_time", 200.0, "s", Range::positive(), "simulated time after which a run that is not steady fails", riser);
+  s.integer("continuum.max_steps", 2000000, Range::closed(1, 1e12),
+            "stepper steps (accepted + rejected) after which a transient that is not steady fails: a bound on the "
+            "work that does not depend on the machine", riser);
   s.real("continuum.initial_dt", 1e-6, "s", Range::positive(), "first trial step of the adaptive stepper", riser);
   // ---- continuum riser: choices the printed model leaves open (ERRATA) ----
   s.choice("continuum.generation_split", "mass", {"mass", "equal"},
