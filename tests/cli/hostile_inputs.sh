@@ -1,3 +1,4 @@
+#!/usr/bin/env bash
 # Mistaken inputs that used to be accepted or to run without end: each is refused up front (exit 2
 # naming the option the user typed and its range) or fails clearly (exit 3 naming the quantity),
 # with nothing written; and the ./cohbench wrapper keeps the caller's working directory.

@@ -1,3 +1,4 @@
+#!/usr/bin/env bash
 # Hostile path names: every path option of the commands that draw or write takes names with quotes,
 # spaces, $( ), backticks, newlines and non-ASCII bytes as plain names. No shell ever sees them: no
 # PWNED file appears anywhere, and gnuplot (run with an argument vector in the output folder) draws

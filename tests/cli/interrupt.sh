@@ -1,3 +1,4 @@
+#!/usr/bin/env bash
 # SIGINT/SIGTERM during shear and riser-dem: the step in progress finishes, a final checkpoint is
 # written (with the wall time spent so far), the command says where it is and how to resume and exits
 # 130 (SIGINT) or 143 (SIGTERM); the resumed run ends identical to an uninterrupted one.

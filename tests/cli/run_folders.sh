@@ -1,3 +1,4 @@
+#!/usr/bin/env bash
 # The run-folder rule (docs/conventions.md, "Run folders"): no command silently replaces a finished
 # or unfinished run, or another command's outputs. Each refusal exits 2 naming the folder and what it
 # holds, and leaves every file as it was; --resume continues, --overwrite replaces.
