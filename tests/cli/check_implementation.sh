@@ -12,9 +12,11 @@ expect_grep "$TMP/out" "PASS (0 out of tolerance)" "prints PASS"
 # --worst 1000: list every excess (the default 10 are the worst, here Re_transition, which the typo moves most)
 expect_rc 1 "the printed-F1 variant fails compare" -- "$CLI" compare "$TMP/wrong.csv" "$REF" --worst 1000
 expect_grep "$TMP/out" "FAIL" "prints FAIL"
-# an excess names its row and the F1 column; phi = 0.0100...02 is rows 46-54
-expect_grep "$TMP/out" "^  row [0-9][0-9]* column F1: candidate" "an excess names row and column F1"
-expect_grep "$TMP/out" "^  row 4[6-9] column F1: \|^  row 5[0-4] column F1: " "the phi just above 0.01 rows are named"
+# an excess names its rows and the F1 column; phi = 0.0100...02 is rows 46-54, whose nine Re
+# share one F1, so compare prints them as one group ("9 rows (46, ..., 54) column F1: ...")
+expect_grep "$TMP/out" "^  [0-9]* rows ([0-9, ]*) column F1: candidate" "an excess names rows and column F1"
+expect_grep "$TMP/out" "^  9 rows (46, 47, 48, 49, 50, 51, 52, 53, 54) column F1: " "the phi just above 0.01 rows are named"
+expect_grep "$TMP/out" "inputs of row 46: phi=0.010000000000000002, Re=0" "the failing row's inputs are printed"
 expect_rc 1 "the printed-F1 variant fails compare (--json)" -- "$CLI" compare "$TMP/wrong.csv" "$REF" --json --worst 1000
 checks=$((checks + 1))
 if ! python3 - "$TMP/out" <<'PY'
@@ -41,5 +43,5 @@ cp "$SRC/docs/examples/capillary_bridge.py" "$TMP/"
 grep -q ' - s \* rate \* box' "$TMP/dem_pair_loop_no_image_velocity.py" && { echo "FAIL: sed did not remove the image velocity"; fails=$((fails + 1)); }
 python3 "$TMP/dem_pair_loop_no_image_velocity.py" "$SRC/reference-data/dem-lees-edwards-forces.csv" >"$TMP/forces_wrong.csv"
 expect_rc 1 "the pair loop without the LE image velocity fails compare" -- "$CLI" compare "$TMP/forces_wrong.csv" "$SRC/reference-data/dem-lees-edwards-forces.csv"
-expect_grep "$TMP/out" "^  row [0-9][0-9]* column f[xyz]_N: candidate" "an excess names its row and a force column"
+expect_grep "$TMP/out" "^  \(row [0-9]*\|[0-9]* rows ([0-9, .]*)\) column f[xyz]_N: candidate" "an excess names its row and a force column"
 finish
