@@ -15,6 +15,23 @@ Table scene_derived_table() {
   const auto riser = scene::Scene::embedded(scene::kRiserScene);
   Table t;
   t.set_meta("description", "derived scene quantities: particle mass, asperity radius (Table 2), Laplace pressure (Eq. 4), box sizes");
+  {
+    std::string in = "the embedded scenes (`cohbench scene show NAME`): oscillating-shear";
+    bool first = true;
+    for (const char* k : {"particle.diameter", "particle.density", "cohesion.asperity_wavelength",
+                          "cohesion.asperity_constant", "cohesion.asperity_rms", "cohesion.liquid_molar_density",
+                          "cohesion.gas_constant", "cohesion.temperature", "cohesion.relative_humidity",
+                          "cohesion.surface_tension", "dem.box_length_over_diameter"}) {
+      in += std::string(first ? " " : ", ") + k + " = " + format_number(shear.real(k));
+      first = false;
+    }
+    in += ", dem.particles = " + std::to_string(shear.integer("dem.particles")) + "; riser riser.width = " +
+          format_number(riser.real("riser.width")) + ", riser.height = " + format_number(riser.real("riser.height")) +
+          ", riser.solids_fraction_sweep =";
+    for (double eps : riser.reals("riser.solids_fraction_sweep")) in += " " + format_number(eps);
+    in += " (SI units)";
+    t.set_meta("inputs", in);
+  }
   t.add_column("quantity", "-");
   t.add_column("value", "SI (see unit column)", 1e-12, 0.0);
   t.add_column("unit", "-");

@@ -39,6 +39,13 @@ namespace {
 constexpr double kRoundOff = 1e-12;
 constexpr double kRoundOffLossy = 1e-10;
 
+/// "a, b, c" (shortest round-trip numbers) for the `# inputs:` lines.
+std::string join_numbers(const std::vector<double>& xs) {
+  std::string s;
+  for (double x : xs) s += (s.empty() ? "" : ", ") + format_number(x);
+  return s;
+}
+
 /// Short, comma-free names of the four formulas of F (App. A).
 const char* branch_name(kinetic::BsoBranch b) {
   switch (b) {
@@ -61,6 +68,32 @@ COHBENCH_REFERENCE(drag_bso, "drag-bso",
              "by construction: phi = 0.01 exactly is on the dilute branch (phi <= 0.01), the next double above it "
              "(0.010000000000000002) on the dense one; the 'branch' column pins which formula a row uses (dilute-low 1 + 3Re/8, dilute-high and dense-high F2 + F3 Re, dense-low F0 + F1 Re^2). F1 = sqrt(2/phi)/40 up to and including phi = 0.1 (ERRATA); F3 switches at phi >= 0.0953. F0, F1 are "
              "nan where unused (phi <= 0.01). w = exp(-10 (0.4 - phi)/phi) as a formula value");
+  const double above = std::nextafter(0.01, 1.0);
+  const std::vector<double> phis = {0.0, 0.001, 0.005, 0.0099, 0.01, above, 0.0101, 0.0125, 0.015, 0.02,
+                                    0.05, 0.0953, 0.1, 0.2, 0.3, 0.39, 0.4, 0.5, 0.6};
+  const std::vector<double> res = {0.0, 0.1, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0};
+  t.set_meta("inputs", "phi (TOTAL solids fraction) = " + join_numbers(phis) + " x Re (radius based, superficial "
+                       "slip: Re = rho_g (1 - phi) |u_g - u_i| d_i/(2 mu_g)) = " + join_numbers(res) +
+                       "; F is dimensionless, so no gas or particle property enters");
+  // The model as a re-implementer needs it (App. A with the ERRATA; kinetic/drag_bso.cpp).
+  t.set_meta("F", "phi <= 0.01: 1 + 3Re/8 for Re <= Re_t1, F2 + F3 Re for Re > Re_t1; phi > 0.01: F0 + F1 Re^2 "
+                  "for Re <= Re_t2, F2 + F3 Re for Re > Re_t2");
+  t.set_meta("ties", "Re = Re_t exactly takes the low-Re formula (Re <= Re_t, as App. A prints); phi = 0.01 exactly "
+                     "is dilute (phi <= 0.01); phi = 0.1 exactly takes F1 = sqrt(2/phi)/40; phi = 0.0953 and 0.4 "
+                     "exactly take the formula written for phi >= 0.0953 and phi >= 0.4");
+  t.set_meta("Re_t", "Re_t1 = (F2 - 1)/(3/8 - F3) for phi <= 0.01; Re_t2 = (F3 + sqrt(F3^2 - 4 F1 (F0 - F2)))/(2 F1) "
+                     "for phi > 0.01 (column Re_transition)");
+  t.set_meta("F0", "phi <= 0.01: unused (nan); 0.01 < phi < 0.4: (1 - w) (1 + 3 sqrt(phi/2) + (135/64) phi ln(phi) + "
+                   "17.14 phi)/(1 + 0.681 phi - 8.48 phi^2 + 8.16 phi^3) + w 10 phi/(1 - phi)^3; phi >= 0.4: "
+                   "10 phi/(1 - phi)^3");
+  t.set_meta("F1", "phi <= 0.01: unused (nan); 0.01 < phi <= 0.1: sqrt(2/phi)/40 (ERRATA; printed sqrt(phi/2)/40); "
+                   "phi > 0.1: 0.11 + 0.00051 exp(11.6 phi)");
+  t.set_meta("F2", "phi < 0.4: (1 - w) (1 + 3 sqrt(phi/2) + (135/64) phi ln(phi) + 17.89 phi)/(1 + 0.681 phi - 11.03 "
+                   "phi^2 + 15.41 phi^3) + w 10 phi/(1 - phi)^3 (ERRATA: 17.89, printed 17.14), with phi ln(phi) = 0 "
+                   "at phi = 0 (its limit; F2 = 1 there); phi >= 0.4: 10 phi/(1 - phi)^3");
+  t.set_meta("F3", "phi < 0.0953: 0.9351 phi + 0.03667; phi >= 0.0953: 0.0673 + 0.212 phi + 0.0232/(1 - phi)^5");
+  t.set_meta("w", "exp(-10 (0.4 - phi)/phi) for phi > 0 and 0 at phi = 0 (its limit); for phi >= 0.4 the column "
+                  "holds this formula's value (>= 1), which no formula uses there (F0 = F2 = 10 phi/(1 - phi)^3)");
   t.add_column("phi", "-");
   t.add_column("Re", "-");
   t.add_column("branch", "-");
@@ -71,10 +104,8 @@ COHBENCH_REFERENCE(drag_bso, "drag-bso",
   t.add_column("F3", "-", kRoundOff, 0.0);
   t.add_column("w", "-", kRoundOff, 1e-300);
   t.add_column("Re_transition", "-", kRoundOff, 0.0);
-  const double above = std::nextafter(0.01, 1.0);
-  for (double phi : {0.0, 0.001, 0.005, 0.0099, 0.01, above, 0.0101, 0.0125, 0.015, 0.02, 0.05, 0.0953, 0.1, 0.2, 0.3,
-                     0.39, 0.4, 0.5, 0.6})
-    for (double re : {0.0, 0.1, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0}) {
+  for (double phi : phis)
+    for (double re : res) {
       const auto d = kinetic::bso_drag(phi, re);
       t.add_text_row({format_number(phi), format_number(re), branch_name(d.branch), format_number(d.F),
                       format_number(d.F0), format_number(d.F1), format_number(d.F2), format_number(d.F3),
@@ -107,6 +138,15 @@ COHBENCH_REFERENCE(success_factors_eeff, "success-factors-eeff",
   t.add_column("e_eff_mean", "-", kRoundOffLossy, 0.0);
   struct Th { double ti; int di; double tj; int dj; };
   const Th temps[] = {{1e-3, 3, 1e-3, 3}, {2.2e-3, 3, 1.0e-3, 5}, {1e-3, 3, 1.8e-4, 6}, {2.2e-5, 6, 1.1e-5, 6}};
+  {
+    std::string ts;
+    for (const auto& th : temps)
+      ts += (ts.empty() ? "" : "; ") + format_number(th.ti) + " m^2/s^2, " + std::to_string(th.di) + ", " +
+            format_number(th.tj) + " m^2/s^2, " + std::to_string(th.dj);
+    t.set_meta("inputs", "(theta_i, dof_i, theta_j, dof_j) = (" + ts + ") x v_crit = 0, 1e-6, 1e-4, 1e-3, 3e-3, 1e-2, "
+                         "3e-2, 0.1 m/s and the v_crit = sqrt(4 sigma2 z) that give z = 39, 40, 41, 1e3, 1e6, 1e12 "
+                         "(rows sorted by v_crit within each temperature case); e_int = " + format_number(kEint));
+  }
   for (const auto& th : temps) {
     const double s2 = kinetic::relative_velocity_variance(th.ti, th.di, th.tj, th.dj);
     std::vector<double> vs = {0.0, 1e-6, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1};
@@ -143,6 +183,9 @@ COHBENCH_REFERENCE(collision_frequency, "collision-frequency",
   t.add_column("omega_m3_s", "1/(m^3 s)", kRoundOff, 0.0);
   t.add_column("kernel_m3_s", "m^3/s", kRoundOff, 0.0);
   const double n[] = {4.5e11, 4.8e9, 3.0e8, 1.0e8, 6.2e7};
+  t.set_meta("inputs", "pairs i <= j <= 5 x theta = 1e-4, 1e-3, 1e-2 m^2/s^2 with theta_k = theta/k; n_k = " +
+                           join_numbers({n[0], n[1], n[2], n[3], n[4]}) + " 1/m^3 (k = 1..5); g0 = 1.05; d_1 = " +
+                           format_number(d1) + " m (riser scene); dof = 3, 5, 6 for sizes 1, 2, >= 3");
   for (double theta : {1e-4, 1e-3, 1e-2})
     for (int i = 1; i <= 5; ++i)
       for (int j = i; j <= 5; ++j) {
@@ -180,6 +223,13 @@ COHBENCH_REFERENCE(ia_homogeneous, "ia-homogeneous",
                  " kg/m^3, eps_k = 0.006 0.002 0.001 0.0006 0.0004, n_k = eps_k/(pi d_k^3/6), T_k = m_k theta_k [J], "
                  "e_ij = " + format_number(kE) + " for every pair. F_D,ij = C_ij (v_j - v_i); N_ij the fluctuation-energy "
                  "source of size i from j [W/m^3]; x = B^2/(A D) the series parameter");
+  {
+    std::string cs;
+    for (const auto& c : cases) cs += (cs.empty() ? "" : "; ") + c.name + ": theta_k = " + join_numbers(c.theta);
+    t.set_meta("inputs", "sizes k = 1..5: d_1 = " + format_number(d1) + " m, d_k = d_1 k^(1/3), rho = " +
+                             format_number(rho) + " kg/m^3, eps_k = " + join_numbers({eps[0], eps[1], eps[2], eps[3], eps[4]}) +
+                             ", e_ij = " + format_number(kE) + "; cases (theta_k in m^2/s^2): " + cs);
+  }
   t.add_column("case", "-");
   t.add_column("i", "-");
   t.add_column("j", "-");

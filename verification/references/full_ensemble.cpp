@@ -154,6 +154,12 @@ COHBENCH_REFERENCE_LONG(full_ensemble, "full-ensemble-continuum-inputs",
   t.set_meta("ensemble", count + " x " + std::to_string(sc.integer("shear.oscillations")) +
                              " oscillations of the embedded oscillating-shear scene, seed " + std::to_string(kDefaultSeed) +
                              " (same runs as `cohbench shear --replicate K`), in " + dir.string());
+  t.set_meta("inputs", std::to_string(use.size()) + " replicate runs (seed " + std::to_string(kDefaultSeed) +
+                           ", replicate K of `cohbench shear --replicate K`) of the embedded oscillating-shear scene: " +
+                           std::to_string(sc.integer("dem.particles")) + " particles, " +
+                           std::to_string(sc.integer("shear.oscillations")) +
+                           " oscillations, every key as `cohbench scene show oscillating-shear` lists it; extraction "
+                           "with that scene's settings (the averaging, temperature, g0 and discard_intervals lines)");
   std::string cs;
   for (const auto& c : commits) cs += (cs.empty() ? "" : " ") + c;
   t.set_meta("replicate_commits", cs);

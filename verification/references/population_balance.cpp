@@ -47,6 +47,8 @@ COHBENCH_REFERENCE(pbe_smoluchowski, "pbe-smoluchowski",
              "the classical kernel K = " + format_number(kK) + " m^3/s, i.e. beta_ij = K/(1 + delta_ij) in the "
              "distinct-event convention (docs/conventions.md). A numerical solution needs S >= 80 sizes (aggregations "
              "past S rebound) and ODE tolerance <= 1e-10 to meet rel_tol");
+  t.set_meta("inputs", "N0 = " + format_number(kN0) + " 1/m^3 singlets at t = 0, K = " + format_number(kK) +
+                           " m^3/s, tau = K N0 t = 0.25, 0.5, 1, 2, 4, sizes k = 1..8");
   t.add_column("tau", "-");
   t.add_column("t_s", "s");
   t.add_column("k", "-");
@@ -73,6 +75,10 @@ COHBENCH_REFERENCE(pbe_pure_breakage, "pbe-pure-breakage",
                  "- 1) exp(-alpha M t)), n_i(t) = n_i(0) M/(n_1(0) exp(alpha M t) + M - n_1(0)), M = sum i n_i = " +
                  format_number(M) + " 1/m^3 (docs/theory-riser.md)");
   t.set_meta("n0_m3", "0.2e10 0.15e10 0.1e10 0.05e10 0.08e10");
+  t.set_meta("inputs", "S = 5, alpha = " + format_number(kAlpha) + " m^3/s (alpha_1j, j >= 2), n_i(0) = " +
+                           format_number(n0(0)) + ", " + format_number(n0(1)) + ", " + format_number(n0(2)) + ", " +
+                           format_number(n0(3)) + ", " + format_number(n0(4)) +
+                           " 1/m^3, alpha M t = 0, 0.1, 0.5, 1, 2, 5, 10, 40");
   t.add_column("alpha_M_t", "-");
   t.add_column("t_s", "s");
   for (int k = 1; k <= 5; ++k) t.add_column("n_" + std::to_string(k) + "_m3", "1/m^3", kPbeRelTol, 1e-9 * M);
