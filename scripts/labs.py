@@ -14,7 +14,13 @@ relative to that directory); --update copies it to docs/labs/figures/NAME.png, -
 that the commands produced it and that the committed copy exists. The instructor answers sit
 between `<!-- answers begin -->` and `<!-- answers end -->`; they are the table this script
 computes from the command outputs (answers_labN below), so --check fails if a page's numbers
-differ from what the commands give now. Standard library only.
+differ from what the commands give now.
+A number that the instructor prose names is followed by a citation `<!-- = KEY -->` (or
+`<!-- = KEY:N -->` for N significant figures, default 2): KEY is a quantity the answers function
+records with cite() from the same outputs, so --check fails when the prose's number differs from
+what the commands give (and --update rewrites it). Every decimal number in the "Expected
+answers" prose must carry a citation, except the inputs the page's commands type, constants
+listed in PROSE_CONSTANTS and bounds written after ≥, ≤, < or >. Standard library only.
 """
 import argparse
 import csv
@@ -34,6 +40,67 @@ LABS = os.path.join(ROOT, "docs", "labs")
 BLOCK_MARK = "<!-- lab-test -->"
 FIG_RE = re.compile(r"<!-- figure: (figures/[A-Za-z0-9_.-]+\.png) <- ([A-Za-z0-9_./-]+) -->")
 ANS_BEGIN, ANS_END = "<!-- answers begin -->", "<!-- answers end -->"
+CITE_RE = re.compile(r"(−?-?\d[\d.]*(?:e[-+]?\d+)?)(\s?)<!-- = ([A-Za-z0-9_]+)(?::(\d))? -->")
+DECIMAL_RE = re.compile(r"(?<![\d.\w])\d+\.\d+(?![\d.])")
+PROSE_CONSTANTS = {"1.96"}  # the 95 % normal quantile
+CITED = {}  # KEY -> number, filled by cite() while one lab's answers are computed
+
+
+def cite(key, x):
+    """Records x under KEY for the prose citations `<!-- = KEY -->`; returns x."""
+    CITED[key] = x
+    return x
+
+
+def cite_text(x, digits):
+    """x to `digits` significant figures, without an exponent for 1e-5 <= |x| < 1e6."""
+    if isinstance(x, str):
+        return x
+    r = float(f"{x:.{digits}g}")
+    if r != 0 and (abs(r) < 1e-5 or abs(r) >= 1e6):
+        return f"{r:.{digits}g}"
+    t = f"{r:.12f}".rstrip("0").rstrip(".")
+    return t
+
+
+def mutation_caught(text):
+    """True if changing the first cited number's last digit makes check_citations fail (the check
+    can fail), or if the page cites nothing."""
+    m = CITE_RE.search(text)
+    if not m:
+        return True
+    v = m.group(1)
+    k = max(i for i, ch in enumerate(v) if ch.isdigit())
+    wrong = v[:k] + str((int(v[k]) + 1) % 10) + v[k + 1:]
+    return bool(check_citations(text[:m.start(1)] + wrong + text[m.end(1):], False)[1])
+
+
+def check_citations(text, update):
+    """(new text, errors): every cited number equals its recomputed value; every decimal number
+    of the "Expected answers" prose is cited."""
+    errors = []
+
+    def sub(m):
+        key, digits = m.group(3), int(m.group(4) or 2)
+        if key not in CITED:
+            errors.append(f"citation <!-- = {key} --> names no quantity the answers function cites")
+            return m.group(0)
+        want = cite_text(CITED[key], digits)
+        if m.group(1).replace("−", "-") != want:
+            errors.append(f"the prose says {m.group(1)} for {key}; the commands give {want}")
+        return want + m.group(2) + m.group(0)[len(m.group(1)) + len(m.group(2)):] if update else m.group(0)
+
+    new = CITE_RE.sub(sub, text)
+    inputs = {x for b in blocks(text) for x in DECIMAL_RE.findall(b)}  # values the commands type
+    i, j = new.find("Expected answers"), new.find(ANS_BEGIN)
+    if i >= 0 and j > i:
+        prose = CITE_RE.sub("", new[i:j])
+        for m in DECIMAL_RE.finditer(prose):
+            before = prose[max(0, m.start() - 2):m.start()]
+            if m.group(0) in PROSE_CONSTANTS or m.group(0) in inputs or any(c in before for c in "≥≤<>"):
+                continue
+            errors.append(f"the instructor prose names {m.group(0)} without a citation <!-- = KEY -->")
+    return new, errors
 
 
 def g(x, digits=3):
@@ -95,11 +162,20 @@ def answers_lab1(w):
         if r["kind"] == "polynomial5" or r["order"] in ("4", "12"):
             out.append((f"V-COH-002 {r['kind']} order {r['order']}: max rel. error",
                         g(num(r["max_rel_error"]), 2)))
-    vc = jload(w, f"{d}/vcrit-exact.json")["critical_velocity_m_s"]
-    vp = jload(w, f"{d}/vcrit-poly.json")["critical_velocity_m_s"]
+    ce, cp = jload(w, f"{d}/vcrit-exact.json"), jload(w, f"{d}/vcrit-poly.json")
+    vc, vp = ce["critical_velocity_m_s"], cp["critical_velocity_m_s"]
+    e0, p0 = jload(w, f"{d}/exact-D0.json"), jload(w, f"{d}/poly-D0.json")
     out.append(("v_crit, exact law [m/s]", g(vc, 4)))
     out.append(("v_crit, polynomial5 [m/s]", g(vp, 4)))
-    out.append(("v_crit relative shift with polynomial5", g(abs(vp / vc - 1), 2)))
+    out.append(("v_crit relative shift with polynomial5", g(cite("vcrit_shift", vp / vc - 1), 2)))
+    out.append(("W relative change with polynomial5 (cohesive_energy_J of step 3)",
+                g(cite("w_change", cp["cohesive_energy_J"] / ce["cohesive_energy_J"] - 1), 2)))
+    out.append(("plateau force F(D_min) relative change with polynomial5",
+                g(cite("plateau_change", p0["surrogate_force_N"] / e0["force_N"] - 1), 2)))
+    out.append(("D_well (d_well_J, Eq. 25) / W, exact law", g(cite("dwell_over_w", ce["d_well_J"] / ce["cohesive_energy_J"]), 3)))
+    out.append(("D_well relative shift with polynomial5", g(cite("dwell_shift", cp["d_well_J"] / ce["d_well_J"] - 1), 2)))
+    cite("vcrit_over_w", abs((vp / vc - 1) / (cp["cohesive_energy_J"] / ce["cohesive_energy_J"] - 1)))
+    cite("vcrit_over_plateau", (vp / vc - 1) / (p0["surrogate_force_N"] / e0["force_N"] - 1))
     return out
 
 
@@ -147,7 +223,26 @@ def answers_lab3(w):
     rows = table(w, f"{d}/le200/timeseries.csv")
     late = [r for r in rows if num(r["t_s"]) >= 0.5 * num(rows[-1]["t_s"])]
     gm = sum(num(r["fitted_shear_rate_1_s"]) for r in late) / len(late)
-    out.append(("mean fitted shear rate, second half [1/s]", g(gm)))
+    out.append(("mean fitted shear rate, second half [1/s]", g(cite("fit_rate_late", gm))))
+    q = [rows[k * len(rows) // 4:(k + 1) * len(rows) // 4] for k in range(4)]
+    qm = [sum(num(r["fitted_shear_rate_1_s"]) for r in part) / len(part) for part in q]
+    out.append(("mean fitted shear rate per quarter of the run [1/s]", ", ".join(g(x) for x in qm)))
+    cite("fit_rate_min", min(qm)); cite("fit_rate_max", max(qm))
+    th0 = num(rows[0]["theta_m2_s2"])
+    out.append(("theta(0), first row of timeseries.csv [m^2/s^2]", g(th0)))
+    out.append(("theta(0) / second-half mean", g(cite("theta0_over_mean", th0 / tm))))
+    cite("sqrt_n_ratio", math.sqrt(s["particles"] / 471))
+    s75 = jload(w, f"{d}/le75/summary.json")
+    t75 = s75["granular_temperature_m2_s2"]
+    out.append(("75 1/s: theta about the measured profile [m^2/s^2]", g(t75["mean"])))
+    out.append(("75 1/s: its block standard error [m^2/s^2]", g(t75["stderr"], 2)))
+    cite("window_s", s75["window_s"][1] - s75["window_s"][0])
+    cite("le75_stderr_pct", 100 * t75["stderr"] / t75["mean"])
+    out.append(("theta(75) / theta(200), the two quick runs", g(cite("quick_ratio", t75["mean"] / tm))))
+    out.append(("(75/200)^2, Lun's scaling", g(cite("lun_ratio", (75 / 200) ** 2))))
+    ens = {g(num(r["shear_rate_1_s"])): num(r["theta_m2_s2"]) for r in table(w, "reference-data/dem-steady-shear.csv")}
+    out.append(("theta(75) / theta(200), reference-data/dem-steady-shear.csv (471 particles, 8 replicas)",
+                g(cite("ensemble_ratio", ens["75"] / ens["200"]))))
     for r in table(w, f"{d}/verify/V-LE-004/V-LE-004.csv"):
         out.append((f"V-LE-004 at {g(num(r['shear_rate_1_s']))} 1/s: theta_DEM [m^2/s^2]",
                     g(num(r["theta_dem_m2_s2"]))))
@@ -180,6 +275,9 @@ def answers_lab4(w):
     rates = sorted(mean, key=num)
     out.append((f"quick runs: mean theta at {rates[-1]} 1/s / at {rates[0]} 1/s",
                 g(mean[rates[-1]] / mean[rates[0]])))
+    n_quick = jload(w, f"{d}/runs/r0/summary.json")["particles"]
+    cite("theta_fit_pct", 100 * 4 / (3 * n_quick))  # the fitted profile's 4/(3N) deficit of theta
+    cite("d_shift_pct", 100 * ((1 - 4 / (3 * n_quick)) ** -0.25 - 1))  # d ~ theta^(-1/4)
     rows = table(w, f"{d}/verify/V-EXT-004/V-EXT-004.csv")
     best = min(rows, key=lambda r: abs(num(r["theta_ratio"]) - (200 / 75) ** 2))
     for c, what in (("bias_v_a", "v_a,crit"), ("bias_v_b", "v_b,crit"), ("bias_d", "d_11")):
@@ -204,6 +302,22 @@ def answers_lab5(w):
         out.append((f"eps_s = {eps}: phi_1 ... phi_5",
                     ", ".join(g(num(r[f"phi_{i}"])) for i in range(1, 6))))
         out.append((f"eps_s = {eps}: theta_1 [m^2/s^2]", g(num(r["theta_1_m2_s2"]))))
+    lo, mid, hi = phi_row(rows, 0.0075), phi_row(rows, 0.01), phi_row(rows, 0.0125)
+    cite("J_jump", num(hi["J_total_kg_m2_s"]) - num(mid["J_total_kg_m2_s"]))
+    cite("J_step_before", num(mid["J_total_kg_m2_s"]) - num(lo["J_total_kg_m2_s"]))
+    cite("u1_jump", num(hi["u_1_m_s"]) - num(mid["u_1_m_s"]))
+    cite("u1_step_before", num(mid["u_1_m_s"]) - num(lo["u_1_m_s"]))
+    for pr in ("11", "12"):
+        a, b = jload(w, f"{d}/psi-a-{pr}.json"), jload(w, f"{d}/psi-b-{pr}.json")
+        out.append((f"eps_s = 0.0125, pair ({pr[0]},{pr[1]}): sigma2 [m^2/s^2], psi_a, psi_b",
+                    f"{g(cite('sigma2_' + pr, a['sigma2']))}, {g(cite('psi_a_' + pr, a['psi_a']))}, "
+                    f"{g(cite('psi_b_' + pr, b['psi_b']))}"))
+    cite("psi_ratio_12", CITED["psi_b_12"] / CITED["psi_a_12"])
+    dl, dd = jload(w, f"{d}/drag-0.01.json"), jload(w, f"{d}/drag-0.0125.json")
+    for e, dr in (("0.01", dl), ("0.0125", dd)):
+        out.append((f"eps_s = {e}: singlets' Re, drag branch, F", f"{g(dr['re'])}, {dr['branch']}, {g(dr['F'])}"))
+    cite("drag_F_dilute", dl["F"]); cite("drag_F_dense", dd["F"])
+    cite("drag_jump_pct", 100 * (dd["F"] / dl["F"] - 1))
     st = jload(w, f"{d}/steady.json")
     tr = jload(w, f"{d}/transient.json")
     out.append(("eps_s = 0.0125 direct solve: Newton iterations", str(st["newton_iterations"])))
@@ -227,7 +341,8 @@ def answers_lab6(w):
           for k in ("sample", "full-ensemble")}
     for k, v in va.items():
         out.append((f"{k} table: v_a,crit,11 [m/s]", g(v)))
-    out.append(("(v_a,crit,11 sample / full-ensemble)^2", g((va["sample"] / va["full-ensemble"]) ** 2)))
+    out.append(("(v_a,crit,11 sample / full-ensemble)^2",
+                g(cite("va_ratio_sq", (va["sample"] / va["full-ensemble"]) ** 2))))
     for eps in (0.0075, 0.0125, 0.02):
         for k, rows in tabs.items():
             r = phi_row(rows, eps)
@@ -338,6 +453,7 @@ def main():
                 if f"]({fig})" not in text:
                     print(f"FAIL {page}: {fig} is produced but not shown (no ]({fig}))"); fails += 1
             try:
+                CITED.clear()
                 want = render(ANSWERS[n](work))
             except Exception as e:  # a missing output file or column: say which
                 print(f"FAIL {page}: computing the answers: {type(e).__name__}: {e}"); fails += 1
@@ -346,10 +462,21 @@ def main():
             if not m:
                 print(f"FAIL {page}: no answers block"); fails += 1
                 continue
+            text, cite_errors = check_citations(text, a.update)
+            m = re.search(re.escape(ANS_BEGIN) + r".*?" + re.escape(ANS_END), text, re.S)
             if a.update:
                 text = text[:m.start()] + want + text[m.end():]
                 open(path, "w").write(text)
                 print(f"updated {page} ({wall:.1f} s)")
+                for e in cite_errors:
+                    if "without a citation" in e or "names no quantity" in e:
+                        print(f"FAIL {page}: {e}"); fails += 1
+            elif not cite_errors and not mutation_caught(text):
+                print(f"FAIL {page}: a changed cited number would not be caught (citation check broken)")
+                fails += 1
+            elif cite_errors:
+                print(f"FAIL {page}: instructor prose differs from the commands' output:\n  " + "\n  ".join(cite_errors))
+                fails += 1
             elif m.group(0) != want:
                 diff = [ln for ln in difflib.unified_diff(m.group(0).splitlines(), want.splitlines(),
                                                           "page", "commands now", lineterm="", n=0)]
