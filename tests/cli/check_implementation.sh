@@ -44,4 +44,17 @@ grep -q ' - s \* rate \* box' "$TMP/dem_pair_loop_no_image_velocity.py" && { ech
 python3 "$TMP/dem_pair_loop_no_image_velocity.py" "$SRC/reference-data/dem-lees-edwards-forces.csv" >"$TMP/forces_wrong.csv"
 expect_rc 1 "the pair loop without the LE image velocity fails compare" -- "$CLI" compare "$TMP/forces_wrong.csv" "$SRC/reference-data/dem-lees-edwards-forces.csv"
 expect_grep "$TMP/out" "^  \(row [0-9]*\|[0-9]* rows ([0-9, .]*)\) column f[xyz]_N: candidate" "an excess names its row and a force column"
+# Every reference file is self-describing and listed: a generated file has its '# inputs:' line
+# (the hand-authored fixture has no generator; full-ensemble-continuum-inputs.csv comes from the
+# long DEM ensemble, whose generator writes the line at its next regeneration), and the page
+# names every file.
+for f in "$SRC"/reference-data/*.csv; do
+  b=$(basename "$f")
+  checks=$((checks + 1))
+  case "$b" in sample-continuum-inputs.csv | full-ensemble-continuum-inputs.csv) ;; *)
+    grep -q '^# inputs: ' "$f" || { echo "FAIL: $b has no '# inputs:' line"; fails=$((fails + 1)); } ;;
+  esac
+  grep -qF "\`$b\`" "$SRC/docs/check-your-implementation.md" ||
+    { echo "FAIL: docs/check-your-implementation.md does not list $b"; fails=$((fails + 1)); }
+done
 finish
