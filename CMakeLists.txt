@@ -98,7 +98,14 @@ endif()
 # ---- the library ----------------------------------------------------------
 file(GLOB_RECURSE LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(cohbench_lib STATIC ${LIB_SOURCES} ${COHBENCH_COMMIT_SOURCE})
+# The figure style: scripts/gnuplot/cohbench-style.gp, compiled in for the gnuplot scripts that
+# cohbench writes (core/gnuplot_style.h); editing the file re-runs this configure step.
+set(COHBENCH_STYLE_GP ${CMAKE_SOURCE_DIR}/scripts/gnuplot/cohbench-style.gp)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${COHBENCH_STYLE_GP})
+file(READ ${COHBENCH_STYLE_GP} COHBENCH_GNUPLOT_STYLE)
+configure_file(cmake/gnuplot_style.cpp.in ${CMAKE_BINARY_DIR}/generated/gnuplot_style.cpp @ONLY)
+add_library(cohbench_lib STATIC ${LIB_SOURCES} ${COHBENCH_COMMIT_SOURCE}
+            ${CMAKE_BINARY_DIR}/generated/gnuplot_style.cpp)
 add_dependencies(cohbench_lib cohbench_commit)
 set_target_properties(cohbench_lib PROPERTIES OUTPUT_NAME cohbench)
 target_include_directories(cohbench_lib PUBLIC src)

@@ -1,13 +1,16 @@
-# V-CON-001: contact time and maximum overlap vs impact speed, simulation vs Hertz theory
-set terminal pngcairo size 900,500
+# V-CON-001: contact time and maximum overlap vs impact speed, simulation vs Hertz theory.
+# The runner passes casedir, caseid and depth; the style sits two folders up from this script.
+load ARG0[:strlen(ARG0)-7].'../../scripts/gnuplot/cohbench-style.gp'
+set terminal @cb_term size 900,500
 set output casedir.'/'.caseid.'.png'
-set datafile separator ','
 set logscale xy
+set format x cb_log
+set format y cb_log
 set xlabel 'impact speed v [m/s]'
-set ylabel 't_c [s]  /  delta_{max} [m]'
+set ylabel 'contact time t_c [s],  maximum overlap {/Symbol d}_{max} [m]'
 set key top right
-set title 'V-CON-001: undamped Hertz impact (t_c ~ v^{-1/5}, delta_{max} ~ v^{4/5})'
-plot casedir.'/V-CON-001.csv' skip 1 using 1:3 with points pt 7 title 't_c simulation', \
-     '' skip 1 using 1:4 with lines title 't_c = 2.9432 delta_{max}/v', \
-     '' skip 1 using 1:5 with points pt 5 title 'delta_{max} simulation', \
-     '' skip 1 using 1:6 with lines title 'delta_{max} theory'
+set title cb_title('V-CON-001: undamped Hertz impact, simulation on theory (t_c ∝ v^{-1/5}, {/Symbol d}_{max} ∝ v^{4/5})')
+plot casedir.'/V-CON-001.csv' skip 1 using 1:3 with points lt 1 title 'contact time t_c, simulation', \
+     '' skip 1 using 1:4 with lines lt 1 title 'contact time, Hertz: t_c = 2.9432 {/Symbol d}_{max}/v', \
+     '' skip 1 using 1:5 with points lt 2 title 'maximum overlap {/Symbol d}_{max}, simulation', \
+     '' skip 1 using 1:6 with lines lt 2 title 'maximum overlap, Hertz theory'

@@ -1,10 +1,12 @@
-set terminal pngcairo size 800,500
+load ARG0[:strlen(ARG0)-7].'../../scripts/gnuplot/cohbench-style.gp'
+set terminal @cb_term size 800,500
 set output casedir.'/'.caseid.'.png'
-set datafile separator ','
+set title cb_title('V-KT-003: mean effective restitution, closed form against quadrature')
 set logscale xy
-set format y '%.0e'
-set key bottom left
-set xlabel 'z = v_c^2/(4 sigma^2)'
-set ylabel '<e_eff>/e_int, relative difference'
+set format x cb_log
+set format y cb_log
+set key center left
+set xlabel 'z = v_c^2/(4 {/Symbol s}^2)'
+set ylabel 'mean restitution ⟨e_{eff}⟩/e_{int}, or relative difference'
 f = casedir.'/V-KT-003.csv'
-plot f u 1:($2/0.9) w l t 'closed form', f u 1:($3/0.9) w p pt 6 t 'QAGIU quadrature', f u 1:($4>0?$4:1e-17) w lp t '|closed - quad|/quad'
+plot f u 1:($2/0.9) w l lt 1 t '⟨e_{eff}⟩/e_{int}, closed form', f u 1:($3/0.9) w p lt 2 pt 6 t '⟨e_{eff}⟩/e_{int}, QAGIU quadrature', f u 1:($4>0?$4:1e-17) w lp lt 3 t 'relative difference |closed - quadrature|/quadrature (0 drawn at 10^{-17})'

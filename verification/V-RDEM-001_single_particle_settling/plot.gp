@@ -1,8 +1,8 @@
 # V-RDEM-001: one particle's slip against the isolated terminal slip, by start position
-set terminal pngcairo size 800,520 enhanced font 'Sans,10'
+load ARG0[:strlen(ARG0)-7].'../../scripts/gnuplot/cohbench-style.gp'
+set terminal @cb_term size 800,520
 set output casedir.'/'.caseid.'.png'
-set datafile separator ','
-set datafile commentschars '#'
+set title cb_title('V-RDEM-001: slip of one settling particle against the isolated terminal slip')
 set key top left
 set style data histograms
 set style fill solid 0.6
@@ -10,5 +10,5 @@ set ylabel 'slip / isolated terminal slip - 1 [%]'
 set xlabel 'run (start position; the last bar of the default depth: correction off)'
 set yrange [-3:3]
 set grid y
-plot 'V-RDEM-001.csv' every ::1 using ($7*100):xtic(sprintf("%s,%s,%s %s", strcol(1), strcol(2), strcol(3), strcol(4))) title 'slip error', \
-     1 with lines lt 0 title '+-1 % (issue 13)', -1 with lines lt 0 notitle
+plot casedir.'/V-RDEM-001.csv' every ::1 using ($7*100):xtic(sprintf("%s,%s,%s %s", strcol(1), strcol(2), strcol(3), strcol(4))) lt 1 title 'slip error', \
+     1 with lines lt 7 dt 2 title 'tolerance ±1 %', -1 with lines lt 7 dt 2 notitle

@@ -1,12 +1,12 @@
 # V-RDEM-002: frozen random array, mean drag / App. A at the mean slip
-set terminal pngcairo size 800,520 enhanced font 'Sans,10'
+load ARG0[:strlen(ARG0)-7].'../../scripts/gnuplot/cohbench-style.gp'
+set terminal @cb_term size 800,520
 set output casedir.'/'.caseid.'.png'
-set datafile separator ','
-set datafile commentschars '#'
+set title cb_title('V-RDEM-002: mean drag on a frozen random array against App. A')
 set style data histograms
 set style fill solid 0.6
-set ylabel 'mean drag / App. A F(eps_s, Re) drag'
+set ylabel 'mean drag / App. A drag F({/Symbol e}_s, Re)'
 set yrange [0.9:1.1]
 set grid y
-plot 'V-RDEM-002.csv' every ::1 using 7:xtic(sprintf("%s %s", strcol(1), strcol(2))) title 'drag ratio', \
-     1.02 with lines lt 0 title '+-2 % (issue 13)', 0.98 with lines lt 0 notitle
+plot casedir.'/V-RDEM-002.csv' every ::1 using 7:xtic(sprintf("%s %s", strcol(1), strcol(2))) lt 1 title 'drag ratio', \
+     1.02 with lines lt 7 dt 2 title 'tolerance ±2 %', 0.98 with lines lt 7 dt 2 notitle
