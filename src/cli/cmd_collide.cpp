@@ -11,6 +11,7 @@
 #include "cohesion/capillary_surrogates.h"
 #include "contact/binary_collision.h"
 #include "core/atomic_file.h"
+#include "core/gnuplot_style.h"
 #include "core/table.h"
 #include "core/validate.h"
 
@@ -45,18 +46,17 @@ Json result_json(const contact::CollisionResult& r, const contact::CollisionSetu
 }
 
 std::string sweep_gnuplot() {
-  return "# e_eff(v): head-on DEM collision vs the square-well closure (Eqs. 23, 25)\n"
-         "set terminal pngcairo size 900,600\n"
+  return "# e_eff(v): head-on DEM collision vs the square-well closure (Eqs. 23, 25)\n" + gnuplot_style() +
+         "set terminal @cb_term size 900,600\n"
          "set output 'collide_sweep.png'\n"
-         "set datafile separator ','\n"
          "set key bottom right\n"
-         "set logscale x\n"
-         "set xlabel 'impact speed v / v_{crit}'\n"
+         "set logscale x\nset format x '%g'\nset xtics (0.5, 1, 2, 5, 10, 20, 50, 100)\n"
+         "set xlabel 'impact speed over critical sticking speed v / v_{crit}'\n"
          "set ylabel 'effective restitution e_{eff}'\n"
-         "set grid\n"
-         "plot 'collide_sweep.csv' using 2:3 skip 0 with points pt 7 title 'simulation (adaptive)', \\\n"
-         "     '' using 2:4 with lines lw 2 title 'Eq. 23, D_{well} from Eq. 25, e_{int} (scene)', \\\n"
-         "     '' using 2:5 with lines dt 2 lw 2 title 'Eq. 23 with e_{int} = e_0 (no-cohesion restitution)'\n";
+         "set title 'head-on collision of two primaries: e_{eff}(v) against the square-well closure'\n"
+         "plot 'collide_sweep.csv' using 2:3 skip 0 with points lt 1 title 'simulation (adaptive integrator)', \\\n"
+         "     '' using 2:4 with lines lt 2 lw 2 title 'Eq. 23, D_{well} from Eq. 25, e_{int} (scene)', \\\n"
+         "     '' using 2:5 with lines lt 3 dt 2 lw 2 title 'Eq. 23 with e_{int} = e_0 (no-cohesion restitution)'\n";
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "cli/command.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/gnuplot_style.h"
 #include "core/validate.h"
 #include "extraction/continuum_inputs.h"
 
@@ -133,9 +134,8 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
     t.add_column("dem_pdf_s_m", "s/m");
     t.add_column("eq26_pdf_s_m", "s/m");
     Json arr = Json::array();
-    std::string gp = "set terminal pngcairo size 900,500 font ',10'\nset output 'impact_speeds.png'\n"
-                     "set datafile separator ','\nset datafile commentschars '#'\n"
-                     "set xlabel 'normal impact speed v_n [m/s]'\nset ylabel 'f(v_n) [s/m]'\n"
+    std::string gp = gnuplot_style() + "set terminal @cb_term size 900,500\nset output 'impact_speeds.png'\n"
+                     "set xlabel 'normal impact speed v_n [m/s]'\nset ylabel 'probability density f(v_n) [s/m]'\n"
                      "set title 'singlet-singlet impact speeds: DEM (points) vs Eq. 26 at the measured {/Symbol q}_1 (lines)'\n"
                      "plot ";
     int k = 0;
@@ -148,9 +148,10 @@ COHBENCH_COMMAND(extract, "extract", "continuum inputs (v_crit, d_ij with CIs) f
                          {"mean_ratio", c.dem_mean_m_s / c.eq26_mean_m_s}});
       const std::string sel = "($1 == " + format_number(c.shear_rate_1_s) + " ? ";
       if (k++ > 0) gp += ", \\\n     ";
-      gp += "'impact_speeds.csv' skip 1 using 2:" + sel + "$3 : NaN) with points pt 7 ps 0.5 lc " + std::to_string(k) +
-            " title 'DEM " + format_number(c.shear_rate_1_s) + " 1/s', '' skip 1 using 2:" + sel +
-            "$4 : NaN) with lines lw 2 lc " + std::to_string(k) + " title 'Eq. 26'";
+      gp += "'impact_speeds.csv' skip 1 using 2:" + sel + "$3 : NaN) with points lt " + std::to_string(k) +
+            " ps 0.6 title 'DEM, " + format_number(c.shear_rate_1_s) + " s^{-1}', '' skip 1 using 2:" + sel +
+            "$4 : NaN) with lines lt " + std::to_string(k) + " lw 2 title 'Eq. 26, " +
+            format_number(c.shear_rate_1_s) + " s^{-1}'";
     }
     gp += "\n";
     t.write(out / "impact_speeds.csv");

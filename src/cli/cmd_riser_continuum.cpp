@@ -13,6 +13,7 @@
 #include "continuum/inputs_table.h"
 #include "continuum/riser_solver.h"
 #include "core/atomic_file.h"
+#include "core/gnuplot_style.h"
 #include "core/table.h"
 #include "core/validate.h"
 
@@ -79,24 +80,35 @@ Table sweep_table(const std::vector<continuum::RiserResult>& rs, int S) {
   return t;
 }
 
-/// gnuplot script for Figure 4 (continuum curves): (a) phi_i vs eps_s, (b) J_i and J vs eps_s.
+/// gnuplot script for Figure 4 (continuum curves): (a) phi_i vs eps_s, (b) J_i and J vs eps_s, and
+/// (c) theta_i vs eps_s (not in the paper's Figure 4; what sets psi_a and psi_b, Eqs. 18-19).
 /// eps_lo, eps_hi: the range of the sweep; a single point gets a +-10 % x range of its own (gnuplot
 /// would warn of an empty range).
 std::string figure4_script(int S, double eps_lo, double eps_hi) {
+  // Columns of riser_continuum_sweep.csv: 1 eps_s, 1+k phi_k, S+1+k J_k, 2S+2 J total, 2S+2+k theta_k.
   std::ostringstream g;
   g << "# Figure 4 (continuum curves), written by cohbench riser-continuum --sweep --out DIR\n"
-       "set terminal pngcairo size 1200,480 enhanced font 'Sans,10'\n"
+    << gnuplot_style() << "set terminal @cb_term size 1500,480\n"
        "set output 'figure4_continuum.png'\n"
-       "set datafile separator ','\n"
-       "set datafile commentschars '#'\n"
-       "set key autotitle columnhead noenhanced outside right\n"
-       "set multiplot layout 1,2\n";
+       "set key outside right\n"
+       "set multiplot layout 1,3 title cb_title('Figure 4, continuum model: steady riser against the solids fraction')\n";
   if (!(eps_hi > eps_lo)) g << "set xrange [" << format_number(0.9 * eps_lo) << ":" << format_number(1.1 * eps_hi) << "]\n";
   g << "set title '(a) fraction of particles in each size'\n"
-       "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel '{/Symbol f}_i'\nset logscale y\n";
-  g << "plot for [k=2:" << S + 1 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
-  g << "unset logscale y\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n";
-  g << "plot for [k=" << S + 2 << ":" << 2 * S + 2 << "] 'riser_continuum_sweep.csv' using 1:k with linespoints lw 2\n";
+       "set xlabel 'total solids fraction {/Symbol e}_s'\nset ylabel 'number fraction {/Symbol f}_i'\n"
+       "set logscale y\nset format y cb_log\n";
+  g << "plot for [k=1:" << S << "] 'riser_continuum_sweep.csv' using 1:(column(1+k)) with linespoints lt k "
+       "title sprintf('{/Symbol f}_%d', k)\n";
+  // log axis: J_2 ... J_S are decades below J_1 and vanish on a linear axis
+  g << "set title '(b) entrainment flux of each size and in total'\n"
+       "set ylabel 'entrainment flux J [kg m^{-2} s^{-1}]'\n";
+  g << "plot for [k=1:" << S << "] 'riser_continuum_sweep.csv' using 1:(column(" << S + 1
+    << "+k)) with linespoints lt k title sprintf('J_%d', k), \\\n"
+       "     'riser_continuum_sweep.csv' using 1:(column("
+    << 2 * S + 2 << ")) with linespoints lt 7 dt 2 pt 4 ps 1.6 title 'J, all sizes'\n";
+  g << "unset logscale y\nset format y '%g'\nset title '(c) granular temperature of each size'\n"
+       "set ylabel 'granular temperature {/Symbol q}_i [m^2/s^2]'\n";
+  g << "plot for [k=1:" << S << "] 'riser_continuum_sweep.csv' using 1:(column(" << 2 * S + 2
+    << "+k)) with linespoints lt k title sprintf('{/Symbol q}_%d', k)\n";
   g << "unset multiplot\n";
   return g.str();
 }

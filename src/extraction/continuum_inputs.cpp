@@ -1,6 +1,8 @@
 // cohbench extraction — continuum inputs from the DEM ensemble. See the model card in the header.
 #include "extraction/continuum_inputs.h"
 
+#include "core/gnuplot_style.h"
+
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
@@ -842,24 +844,29 @@ std::string figure3_gnuplot(const std::string& csv, const std::string& png) {
   // point only.
   std::string s;
   s += "# Figure 3 of Kellogg et al. 2023: continuum inputs per pair with bootstrap CIs (cohbench extract)\n";
-  s += "set terminal pngcairo size 1500,480 font ',10'\n";
+  s += gnuplot_style();
+  s += "set terminal @cb_term size 1500,480\n";
   s += "set output '" + png + "'\n";
-  s += "set datafile separator ','\nset datafile commentschars '#'\nset key top left\n";
+  // one legend for the three panels, beneath them
+  s += "set key at screen 0.5, screen 0.02 center bottom horizontal maxrows 1\nset bmargin 8\n";
   s += "lab(i,j) = sprintf('%d-%d', i, j)\n";
   s += "ok(c) = strcol(c) eq 'none'\nup(c) = strcol(c) eq 'upper_bound'\nlo(c) = strcol(c) eq 'lower_bound'\n";
-  s += "set multiplot layout 1,3\nset xtics rotate by 90\nset grid y\nset offsets 0.5,0.5,0,0\n";
-  auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale) {
+  s += "set multiplot layout 1,3 title cb_title('Figure 3: continuum inputs per size pair i-j, 95 % bootstrap intervals')\n";
+  s += "set xtics rotate by 90\nset xlabel 'size pair i-j'\nset offsets 0.5, 0.5, graph 0.05, graph 0.05\n";
+  auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale, bool log) {
     const auto [v, l, h] = figure3_columns(c, scale);
     const std::string fl = std::to_string(cflag);
     s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
+    s += log ? "set logscale y\nset format y cb_log\n" : "unset logscale y\nset format y '%g'\n";
     s += "plot '" + csv + "' skip 1 using 0:(ok(" + fl + ") ? " + v + " : NaN):(" + l + "):(" + h +
-         "):xtic(lab($1,$2)) with yerrorbars pt 7 lc rgb '#1f77b4' title 'estimate, CI', \\\n";
-    s += "     '' skip 1 using 0:(up(" + fl + ") ? " + v + " : NaN) with points pt 11 ps 1.5 lc rgb '#d62728' title 'upper bound', \\\n";
-    s += "     '' skip 1 using 0:(lo(" + fl + ") ? " + v + " : NaN) with points pt 9 ps 1.5 lc rgb '#2ca02c' title 'lower bound'\n";
+         "):xtic(lab($1,$2)) with yerrorbars lt 1 title 'estimate, 95 % CI', \\\n";
+    s += "     '' skip 1 using 0:(up(" + fl + ") ? " + v + " : NaN) with points lt 2 pt 11 ps 1.5 title 'censored: upper bound', \\\n";
+    s += "     '' skip 1 using 0:(lo(" + fl + ") ? " + v + " : NaN) with points lt 3 pt 9 ps 1.5 title 'censored: lower bound'\n";
+    s += "unset key\n";
   };
-  panel("(a) v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0);
-  panel("(b) v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0);
-  panel("(c) d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6);
+  panel("(a) critical agglomeration speed v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0, false);
+  panel("(b) critical breakage speed v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0, false);
+  panel("(c) collision diameter d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6, true);  // (log: zero-count bounds are large)
   s += "unset multiplot\n";
   return s;
 }
@@ -871,36 +878,40 @@ std::string figure3_paper_gnuplot(const std::string& csv, const std::string& png
   std::string s;
   s += "# Figure 3 of Kellogg et al. 2023 in the paper's layout (cohbench extract): x = larger size j,\n";
   s += "# marker = partner size i; censored cells as open triangles (down: upper bound, up: lower bound)\n";
-  s += "set terminal pngcairo size 1500,480 font ',10'\n";
+  s += gnuplot_style();
+  s += "set terminal @cb_term size 1500,480\n";
   s += "set output '" + png + "'\n";
-  s += "set datafile separator ','\nset datafile commentschars '#'\nset key top left\n";
+  // one legend for the three panels, beneath them
+  s += "set key at screen 0.5, screen 0.02 center bottom horizontal\nset bmargin 7\n";
   s += "ok(c) = strcol(c) eq 'none'\nbound(c) = strcol(c) eq 'upper_bound' || strcol(c) eq 'lower_bound'\n";
-  s += "set multiplot layout 1,3\nset grid y\nset xrange [0.5:" + std::to_string(sizes) + ".5]\nset xtics 1\n";
+  s += "set multiplot layout 1,3 title cb_title('Figure 3 (paper layout): continuum inputs against the larger size j, 95 % bootstrap intervals; open markers: censored bounds')\n";
+  s += "set xrange [0.5:" + std::to_string(sizes) + ".5]\nset xtics 1\n";
   s += "set xlabel 'larger agglomerate size j'\n";
-  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
   const int points[] = {7, 5, 9, 13, 11, 15, 4, 6};
   auto panel = [&](const std::string& title, const std::string& ylabel, int c, int cflag, double scale, bool log) {
     const auto [v, l, h] = figure3_columns(c, scale);
     const std::string fl = std::to_string(cflag);
     s += "set title '" + title + "'\nset ylabel '" + ylabel + "'\n";
-    s += log ? "set logscale y\n" : "unset logscale y\n";
+    // speeds span about one decade: 1-2-5 ticks; d_ij spans several (zero-count bounds): 10^n
+    if (!log) s += "unset logscale y\nset format y '%g'\nset ytics autofreq\n";
+    else if (scale == 1.0) s += "set logscale y\nset format y '%g'\nset ytics (0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1)\n";
+    else s += "set logscale y\nset format y cb_log\nset ytics autofreq\n";
     s += "plot ";
     for (int i = 1; i <= sizes; ++i) {
       const std::string x = "($2 + " + format_number(0.08 * (i - 0.5 * (sizes + 1))) + ")";
       const std::string sel = "$1 == " + std::to_string(i) + " && ";
-      const std::string col = std::string(colours[(i - 1) % 8]);
+      const std::string col = std::to_string((i - 1) % 8 + 1);  // line type of the style
       if (i > 1) s += ", \\\n     ";
       s += "'" + csv + "' skip 1 using " + x + ":(" + sel + "ok(" + fl + ") ? " + v + " : NaN):(" + l + "):(" + h +
-           ") with yerrorbars pt " + std::to_string(points[(i - 1) % 8]) + " lc rgb '" + col + "' title 'partner size " +
+           ") with yerrorbars lt " + col + " pt " + std::to_string(points[(i - 1) % 8]) + " title 'partner size " +
            std::to_string(i) + "', \\\n     '' skip 1 using " + x + ":(" + sel + "bound(" + fl + ") ? " + v +
-           " : NaN) with points pt " + std::to_string(points[(i - 1) % 8] - 1) + " ps 1.3 lc rgb '" + col +
-           "' notitle";
+           " : NaN) with points lt " + col + " pt " + std::to_string(points[(i - 1) % 8] - 1) + " ps 1.3 notitle";
     }
-    s += "\n";
+    s += "\nunset key\n";
   };
-  panel("(a) v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0, true);
-  panel("(b) v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0, false);
-  panel("(c) d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6, true);  // (log: zero-count bounds are large)
+  panel("(a) critical agglomeration speed v_{a,crit,ij}", "v_{a,crit} [m/s]", 3, 25, 1.0, true);
+  panel("(b) critical breakage speed v_{b,crit,ij}", "v_{b,crit} [m/s]", 6, 26, 1.0, false);
+  panel("(c) collision diameter d_{ij}", "d_{ij} [{/Symbol m}m]", 9, 27, 1e6, true);  // (log: zero-count bounds are large)
   s += "unset multiplot\n";
   return s;
 }

@@ -22,6 +22,7 @@
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
+#include "core/gnuplot_style.h"
 #include "core/validate.h"
 #include "coupling/riser_dem.h"
 #include "dem/checkpoint.h"
@@ -1079,32 +1080,36 @@ Json to_json(const Result& r) {
 std::string gnuplot_script(int S) {
   // Columns of figure4_dem.csv (1-based): eps 1; phi_k 3k-1 (lo 3k, hi 3k+1); J_k 3S+3k-1;
   // J_total 6S+2 (lo +1, hi +2). figure4_continuum.csv: phi_k 1+k, J_k S+1+k, J_total 2S+2.
+  // Both panels on log axes: phi_2 ... phi_S and J_2 ... J_S lie decades below size 1.
   std::ostringstream g;
   g << "# Figure 4 (Kellogg et al. 2023): DEM (points, 95 % intervals) and continuum (lines).\n"
        "# Written by cohbench figure4; run `gnuplot figure4.gp` in this folder.\n"
-       "set terminal pngcairo size 900,640 enhanced font 'Sans,10'\n"
-       "set datafile separator ','\nset datafile commentschars '#'\n"
-       "set key outside right noenhanced\nset xlabel 'total solids fraction {/Symbol e}_s'\n"
-       "set offsets graph 0.03, graph 0.03, 0, 0\n"
+    << gnuplot_style()
+    << "set terminal @cb_term size 900,640\n"
+       "set key outside right\nset xlabel 'total solids fraction {/Symbol e}_s'\n"
        "S = "
     << S
     << "\n"
-       "lo(x) = x > 0 ? x : 1e-6\n"
-       "set output 'figure4a.png'\nset title '(a) fraction of particles in each size'\n"
-       "set ylabel '{/Symbol f}_i'\nset logscale y\nset format y '10^{%L}'\n"
+       "lo(x) = x > 0 ? x : 1e-30\n"
+       "# a lower bound of 0 (no agglomerate of that size in some replicate) runs off the bottom\n"
+       "set logscale y\nset format y cb_log\nset yrange [1e-8:*]\n"
+       "set output 'figure4a.png'\n"
+       "set title cb_title('Figure 4(a): fraction of particles in each size, DEM (points, 95 % CI) and continuum (lines)')\n"
+       "set ylabel 'number fraction {/Symbol f}_i'\n"
        "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*k-1)):(lo(column(3*k))):(column(3*k+1)) "
-       "with yerrorbars lc k pt 7 title sprintf('DEM i = %d', k), \\\n"
-       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(1+k)) with lines lc k lw 2 "
-       "title sprintf('continuum i = %d', k)\n"
-       "unset logscale y\nset format y '%g'\n"
-       "set output 'figure4b.png'\nset title '(b) entrainment flux'\nset ylabel 'J [kg m^{-2} s^{-1}]'\n"
-       "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*S+3*k-1)):(column(3*S+3*k)):(column(3*S+3*k+1)) "
-       "with yerrorbars lc k pt 7 title sprintf('DEM J_%d', k), \\\n"
-       "     'figure4_dem.csv' using 1:(column(6*S+2)):(column(6*S+3)):(column(6*S+4)) with yerrorbars lc rgb 'black' "
-       "pt 5 title 'DEM J total', \\\n"
-       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(S+1+k)) with lines lc k lw 2 "
-       "title sprintf('continuum J_%d', k), \\\n"
-       "     'figure4_continuum.csv' using 1:(column(2*S+2)) with lines lc rgb 'black' lw 2 title 'continuum J total'\n";
+       "with yerrorbars lt k title sprintf('DEM, {/Symbol f}_%d', k), \\\n"
+       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(1+k)) with lines lt k lw 2 "
+       "title sprintf('continuum, {/Symbol f}_%d', k)\n"
+       "set output 'figure4b.png'\n"
+       "set title cb_title('Figure 4(b): entrainment flux, DEM (points, 95 % CI) and continuum (lines)')\n"
+       "set ylabel 'entrainment flux J [kg m^{-2} s^{-1}]'\n"
+       "plot for [k=1:S] 'figure4_dem.csv' using 1:(column(3*S+3*k-1)):(lo(column(3*S+3*k))):(column(3*S+3*k+1)) "
+       "with yerrorbars lt k title sprintf('DEM, J_%d', k), \\\n"
+       "     'figure4_dem.csv' using 1:(column(6*S+2)):(lo(column(6*S+3))):(column(6*S+4)) with yerrorbars lt 7 "
+       "pt 4 ps 1.6 title 'DEM, J all sizes', \\\n"
+       "     for [k=1:S] 'figure4_continuum.csv' using 1:(column(S+1+k)) with lines lt k lw 2 "
+       "title sprintf('continuum, J_%d', k), \\\n"
+       "     'figure4_continuum.csv' using 1:(column(2*S+2)) with lines lt 7 dt 2 lw 2 title 'continuum, J all sizes'\n";
   return g.str();
 }
 
