@@ -8,7 +8,8 @@ answers from what the commands wrote, and check (or rewrite) the pages and their
 A page marks a ```sh block to run with a line `<!-- lab-test -->` right before it; blocks
 without the mark are shown to students but not run here (each says why). The blocks of one page
 run in order, with `bash -e -o pipefail`, in a fresh directory that looks like the repository
-root: `./cohbench` is the CLI under test and `reference-data/` is the repository's.
+root: `./cohbench` is the CLI under test and `reference-data/` and `scripts/` (the figure style)
+are the repository's.
 A line `<!-- figure: figures/NAME.png <- PATH -->` names a figure the commands produce (PATH,
 relative to that directory); --update copies it to docs/labs/figures/NAME.png, --check requires
 that the commands produced it and that the committed copy exists. The instructor answers sit
@@ -305,6 +306,7 @@ def main():
             shutil.rmtree(work, ignore_errors=True)
             os.makedirs(work)
             os.symlink(os.path.join(ROOT, "reference-data"), os.path.join(work, "reference-data"))
+            os.symlink(os.path.join(ROOT, "scripts"), os.path.join(work, "scripts"))  # the figure style
             with open(os.path.join(work, "cohbench"), "w") as f:
                 f.write(f'#!/bin/sh\nexec "{cli}" "$@"\n')
             os.chmod(os.path.join(work, "cohbench"), 0o755)

@@ -7,7 +7,8 @@ set output casedir.'/'.caseid.'.png'
 sel(s) = '< grep -E "^'.s.'," "'.casedir.'/V-GAS-001.csv"'
 set key top left
 set logscale xy
-set format x cb_log
+set format x '%g'
+set xtics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1)
 set format y cb_log
 set xlabel 'grid spacing h [m] (time step refined with h)'
 set ylabel 'RMS error of the gas velocity u [m/s]'
