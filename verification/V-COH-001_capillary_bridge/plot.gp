@@ -8,6 +8,7 @@ set xlabel 'surface separation D [nm]'
 set ylabel 'capillary force F_{coh} [nN]'
 set y2label 'half-filling angle {/Symbol b} [rad]'
 set y2tics
+set yrange [0:*]
 set key top right
 set title cb_title('V-COH-001: capillary bridge between asperity tips (Eqs. 2-7, R = r_s)')
 plot casedir.'/V-COH-001.csv' skip 1 using ($1*1e9):($2*1e9) with lines lt 1 lw 2 title 'force F(D), Eq. 2', \

@@ -8,7 +8,7 @@ set format x cb_log
 set format y cb_log
 set xlabel 'impact speed v [m/s]'
 set ylabel 'contact time t_c [s],  maximum overlap {/Symbol d}_{max} [m]'
-set key top right
+set key bottom right
 set title cb_title('V-CON-001: undamped Hertz impact, simulation on theory (t_c ∝ v^{-1/5}, {/Symbol d}_{max} ∝ v^{4/5})')
 plot casedir.'/V-CON-001.csv' skip 1 using 1:3 with points lt 1 title 'contact time t_c, simulation', \
      '' skip 1 using 1:4 with lines lt 1 title 'contact time, Hertz: t_c = 2.9432 {/Symbol d}_{max}/v', \
