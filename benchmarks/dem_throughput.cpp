@@ -13,7 +13,7 @@
 // runs that state in the engine and prints throughput and the steady theta.
 //   bench_dem_throughput --write-lammps-riser FILE --eps E [--seed S] [--theta T]
 //   bench_dem_throughput --peer-riser STEPS --eps E [--seed S] [--theta T] [--threads T]
-// the same for the riser's particles-only box (issue 13, "Performance"): the Table 3 box
+// the same for the riser's particles-only box: the Table 3 box
 // W x H x W of the riser scene (`unbounded-riser`, its contact law, dt and skin), N from eps_s,
 // cohesion off (LAMMPS has no capillary bridge), no gas, no gravity (in the riser the mean
 // pressure gradient carries the weight), random velocities of variance T [m^2/s^2] per component

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Cost of `cohbench riser-dem` in a developed flow (issue 13, "Performance"): resumes copies of a
+# Cost of `cohbench riser-dem` in a developed flow: resumes copies of a
 # finished run's checkpoint for SEGMENT more seconds of simulated time and prints the segment's
 # cost split (cost_s and wall_s of the resumed run minus those stored in the checkpoint), so that
 # the gas and the coupling are timed on the clustered eps_g field of a developed riser instead of

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Cost of `cohbench riser-dem` at the paper's sizes (issue 13, "Performance"): the Table 3 box at
+# Cost of `cohbench riser-dem` at the paper's sizes: the Table 3 box at
 # eps_s = 0.0075 (8,216 particles) and 0.02 (21,909), cohesion on (the riser scene's default) and
 # off, 1 and 2 OpenMP threads, for DURATION seconds of simulated time from the random initial state.
 # Prints one row per run: particle-steps/s and the cost split from the run's summary (cost_s).

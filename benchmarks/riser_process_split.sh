@@ -1,5 +1,5 @@
 #!/bin/sh
-# The riser's process-level split on 2 cores (issue 13, "Performance"): one `riser-dem` run alone
+# The riser's process-level split on 2 cores: one `riser-dem` run alone
 # against two at once (different replicates), REPEATS times at each eps_s; prints the throughput
 # ratio 2 x wall(alone) / wall(slower of the pair) per repeat (2 = perfect, 1 = no gain).
 # Usage: benchmarks/riser_process_split.sh BUILD/cohbench [OUTDIR]; env DURATION (default 0.004 s

@@ -6,7 +6,7 @@
 // The sweep is run serially (one eps_s after the other) so that the CPU time is the cost of six
 // solves; BM_RiserSweepParallel times solve_sweep (OpenMP, one eps_s per thread) in wall time.
 // Reference: the direct solve at residual 1e-12 (its error is below 1e-11; the transient
-// reference of the issue-7 table, dopri5 rel tol 1e-10 / residual 1e-7, is within ~1e-8 of it:
+// reference of the earlier measurement, dopri5 rel tol 1e-10 / residual 1e-7, is within ~1e-8 of it:
 // the counter ref_transient_vs_direct of BM_ReferenceAgreement).
 // Build: cmake --build build/<dir> --target bench_riser_sweep
 // Run:   build/<dir>/bench_riser_sweep --benchmark_counters_tabular=true
@@ -124,7 +124,7 @@ void BM_SweepParallel(benchmark::State& state, Table t, SteadySolver solver) {
   report_errors(state, rs, t);
 }
 
-/// The issue-7 transient reference (dopri5, rel tol 1e-10, residual 1e-7) against the direct one.
+/// The earlier transient reference (dopri5, rel tol 1e-10, residual 1e-7) against the direct one.
 void BM_ReferenceAgreement(benchmark::State& state, Table t) {
   RiserParams p;
   p.rel_tol = 1e-10;

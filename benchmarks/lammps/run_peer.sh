@@ -1,5 +1,5 @@
 #!/bin/sh
-# LAMMPS peer of the cohbench DEM engine (issue 5, item 6). Same initial state, same dt, same skin.
+# LAMMPS peer of the cohbench DEM engine. Same initial state, same dt, same skin.
 # Usage: benchmarks/lammps/run_peer.sh BUILD/bench_dem_throughput [OUTDIR]
 # Env: STEPS471 (default 300000, ~1.3 relaxation times at 200 1/s), STEPS22K (default 2000).
 # Prints one line per run; the table is benchmarks/results/dem_throughput.md.

@@ -1,5 +1,5 @@
 #!/bin/sh
-# LAMMPS peer of the riser's particles-only box (issue 13, "Performance"): the Table 3 box at
+# LAMMPS peer of the riser's particles-only box: the Table 3 box at
 # eps_s = 0.0075 (8,217 particles) and 0.02 (21,912), the riser scene's contact law, dt and skin,
 # cohesion off, no gas and no gravity, from the same initial state; each code timed over STEPS
 # steps after 200 untimed ones, REPEATS times, cohbench on 1 and 2 threads, LAMMPS on 1 and 2 MPI

@@ -2,7 +2,7 @@
 """The candidate gas defaults at paper scale against the committed full-depth Figure 4 table.
 
 Reads the *.stats.json beside this script (riser-dem summaries) and figure4-dem-old-defaults.csv
-(reference-data/figure4-dem.csv as it was before the switch of the eleventh session: the old
+(reference-data/figure4-dem.csv as it was before the switch of 2026-12-21: the old
 defaults, one replicate per eps_s) and prints the table of README.md: phi_1, phi_2,
 slip_1, theta_1, the bin-local theta and J_all per run, then the candidate/old ratios per eps_s.
 Run from anywhere: python3 benchmarks/results/riser_candidate_paper/analyse.py

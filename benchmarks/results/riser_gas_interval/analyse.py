@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Replicate statistics of the reduced-box riser runs (issue 13): per setting the mean of phi_1,
+"""Replicate statistics of the reduced-box riser runs: per setting the mean of phi_1,
 slip_1, theta_1 and J_all over the replicates with the standard error of that mean, the replicate
 standard deviation of phi_1, and two distribution-free comparisons with the defaults: a permutation
 test of the difference of the means and one of the ratio of the absolute deviations from the
