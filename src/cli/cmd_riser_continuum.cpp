@@ -1,4 +1,4 @@
-// `cohbench riser-continuum --inputs TABLE (--eps-s X | --sweep) [--json] [--out DIR]` — the
+// `cohbench riser-continuum [--inputs TABLE] (--eps-s X | --sweep) [--json] [--out DIR]` — the
 // homogeneous continuum riser (Eqs. 8-28) integrated to a steady state, frame-shifted to the
 // mean gas velocity of Table 3; the continuum side of Figure 4 (phi_i and J vs eps_s).
 #include <algorithm>
@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/table.h"
 #include "core/validate.h"
+#include "figure4/figure4.h"
 
 namespace cohbench::cli {
 
@@ -23,7 +24,7 @@ namespace {
 std::vector<double> to_vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 Json result_json(const continuum::RiserResult& r) {
-  // Keys of the public contract first (issue #7), then extras.
+  // Keys of the public contract first (tests/cli/riser_continuum.sh checks them), then extras.
   Json j{{"eps_s", r.eps_s},
               {"phi", to_vec(r.phi)},
               {"entrainment_kg_m2_s", to_vec(r.entrainment)},
@@ -40,7 +41,7 @@ Json result_json(const continuum::RiserResult& r) {
               {"steps", r.stats.steps},
               {"rejected_steps", r.stats.rejected},
               {"rhs_evaluations", r.stats.rhs_evals},
-              // direct steady solve (issue 14 item 4); time_to_steady_s is null when it found the state
+              // direct steady solve (--solver steady|auto); time_to_steady_s is null when it found the state
               {"solver_used", r.solver_used},
               {"newton_iterations", r.newton_iterations},
               {"max_growth_rate_1_s", r.max_growth_rate},
@@ -106,12 +107,13 @@ std::string figure4_script(int S, double eps_lo, double eps_hi) {
 COHBENCH_COMMAND(riser_continuum, "riser-continuum",
                  "homogeneous continuum riser (Eqs. 8-28) to steady state; Figure 4 continuum curves") {
   CommonFlags f;
-  OptionParser p("cohbench riser-continuum --inputs TABLE (--eps-s X | --sweep) [--json] [--out DIR] [--set KEY=VALUE]",
+  OptionParser p("cohbench riser-continuum [--inputs TABLE] (--eps-s X | --sweep) [--json] [--out DIR] [--set KEY=VALUE]",
                  "Integrates the spatially homogeneous continuum model of the unbounded riser (population\n"
                  "balance Eqs. 8-16, momentum Eq. 20, granular energy Eq. 21 per size, gas Eqs. 27-28) from\n"
                  "all singlets at rest with T_i/m_i = 1e-4 m^2/s^2 to a steady state (residual below\n"
                  "continuum.steady_tol), then shifts every velocity so that u_g = riser.target_gas_velocity.\n"
-                 "TABLE: CSV with '#' lines and columns i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m (i <= j).\n"
+                 "TABLE: CSV with '#' lines and columns i,j,v_a_crit_m_s,v_b_crit_m_s,d_coll_m (i <= j); default\n"
+                 "reference-data/full-ensemble-continuum-inputs.csv, the shipped DEM ensemble's inputs (as figure4).\n"
                  "--sweep runs riser.solids_fraction_sweep (0.0075 ... 0.02). --out DIR writes\n"
                  "riser_continuum_sweep.csv and Figure 4 (figure4_continuum.gp, .png with gnuplot).\n"
                  "--solver: steady (direct PTC-Newton solve of the steady equations), transient (the\n"
@@ -124,7 +126,8 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
   bool sweep = false;
   std::string solver_name = "auto";
   bool cross = false;
-  p.options().add_options()("inputs", po::value<std::string>(&inputs)->value_name("TABLE"), "continuum-inputs CSV")(
+  p.options().add_options()("inputs", po::value<std::string>(&inputs)->value_name("TABLE"),
+                            "continuum-inputs CSV (default: the shipped ensemble table)")(
       "eps-s", po::value<double>(&eps)->value_name("X"), "one total solids fraction in (0, 0.64)")(
       "sweep", po::bool_switch(&sweep), "run the eps_s sweep (riser.solids_fraction_sweep)")(
       "solver", po::value<std::string>(&solver_name)->value_name("steady|transient|auto"),
@@ -132,7 +135,8 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
       "cross-check", po::bool_switch(&cross), "also integrate the transient and check it reaches the same root");
   po::variables_map vm;
   if (!p.parse(args, vm)) return kExitOk;
-  if (inputs.empty()) throw UsageError("riser-continuum needs --inputs TABLE (e.g. reference-data/sample-continuum-inputs.csv)");
+  const bool inputs_default = inputs.empty();
+  if (inputs_default) inputs = figure4::default_inputs().string();  // the shipped ensemble, as figure4 uses
   if (sweep == (vm.count("eps-s") > 0)) throw UsageError("riser-continuum needs exactly one of --eps-s X or --sweep");
   continuum::SteadyOptions sopts;
   sopts.solver = continuum::parse_steady_solver(solver_name, "--solver");
@@ -180,12 +184,14 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
     if (sweep) {
       Json arr = Json::array();
       for (const auto& r : results) arr.push_back(result_json(r));
-      print_json(Json{{"inputs", inputs}, {"sizes", params.sizes}, {"stepper", continuum::to_string(params.stepper)},
+      print_json(Json{{"inputs", inputs}, {"inputs_default", inputs_default}, {"sizes", params.sizes},
+                      {"stepper", continuum::to_string(params.stepper)},
                       {"solver", continuum::to_string(sopts.solver)}, {"wall_time_s", wall}, {"filled_pairs", filled},
                       {"results", arr}});
     } else {
       Json j = result_json(results.front());
       j["inputs"] = inputs;
+      j["inputs_default"] = inputs_default;
       j["filled_pairs"] = filled;
       j["stepper"] = continuum::to_string(params.stepper);
       j["solver"] = continuum::to_string(sopts.solver);
@@ -194,7 +200,8 @@ COHBENCH_COMMAND(riser_continuum, "riser-continuum",
     }
     return kExitOk;
   }
-  std::cout << "riser-continuum: inputs " << inputs << ", S = " << params.sizes << ", solver "
+  std::cout << "riser-continuum: inputs " << inputs << (inputs_default ? " (default: the shipped ensemble table)" : "")
+            << ", S = " << params.sizes << ", solver "
             << continuum::to_string(sopts.solver) << ", stepper " << continuum::to_string(params.stepper) << ", wall "
             << std::setprecision(3) << wall << " s\n";
   for (const auto& r : results) {

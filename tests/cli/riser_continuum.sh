@@ -15,7 +15,7 @@ assert abs(d['u_gas_m_s'] - 0.515) < 1e-12
 assert abs(sum(d['entrainment_kg_m2_s']) - d['total_entrainment_kg_m2_s']) < 1e-9
 assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
 " || { echo "contract values wrong"; fail=1; }
-# --solver (issue 14 item 4): the default auto path is the direct solve; transient and the
+# --solver: the default auto path is the direct solve; transient and the
 # direct solve agree to 10x the transient's residual; --cross-check reports the same root.
 echo "$out" | python3 -c "
 import json,sys; d=json.load(sys.stdin)
@@ -38,7 +38,6 @@ assert c['same_root'] is True and c['max_rel_diff_phi'] <= 2 * c['predicted_rel_
 err=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --solver newton 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] || { echo "--solver newton must exit 2 (got $rc)"; fail=1; }
 echo "$err" | grep -q -- "--solver = 'newton'" || { echo "bad --solver message does not name the option: $err"; fail=1; }
-"$cli" riser-continuum --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "missing --inputs must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.9 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "eps 0.9 must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.01 --sweep >/dev/null 2>&1; [ $? -eq 2 ] || { echo "both modes must exit 2"; fail=1; }
 "$cli" riser-continuum --inputs /nonexistent.csv --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "bad file must exit 2"; fail=1; }
@@ -52,6 +51,17 @@ import json,sys; d=json.load(sys.stdin)
 assert len(d['phi']) == 5 and abs(sum(d['phi']) - 1) < 1e-12, d['phi']
 assert d['steady_residual'] < 1e-6 and d['mass_conservation_error'] < 1e-10
 " || { echo "full-ensemble riser values wrong"; fail=1; }
+# Without --inputs the command reads the shipped ensemble table, says so (JSON "inputs",
+# "inputs_default"; the text's first line) and gives the same state as --inputs with that table.
+outd=$("$cli" riser-continuum --eps-s 0.0125 --json 2>/dev/null) || { echo "run without --inputs failed"; fail=1; }
+python3 -c "
+import json,sys; d=json.loads(sys.argv[1]); f=json.loads(sys.argv[2])
+assert d['inputs'].endswith('reference-data/full-ensemble-continuum-inputs.csv'), d['inputs']
+assert d['inputs_default'] is True and f['inputs_default'] is False
+assert d['phi'] == f['phi'] and d['total_entrainment_kg_m2_s'] == f['total_entrainment_kg_m2_s']
+" "$outd" "$outf" || { echo "the default inputs are not the shipped ensemble table"; fail=1; }
+"$cli" riser-continuum --eps-s 0.0125 2>/dev/null | head -1 | grep -q "full-ensemble-continuum-inputs.csv (default" \
+  || { echo "the text output does not name the default table"; fail=1; }
 # --out with one point writes the figure without gnuplot warnings (an x range of its own).
 od=$(mktemp -d); trap 'rm -rf "$od"' EXIT
 "$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --out "$od" >/dev/null 2>"$od/err" || { echo "--out run failed"; fail=1; }
