@@ -156,7 +156,7 @@ TEST(ContinuumRiser, GalileanShiftAndFluxes) {
   EXPECT_LT(r.steady_residual, p.steady_tol);
 }
 
-// ---- Direct steady solve (issue 14 item 4) ----------------------------------------------------
+// ---- Direct steady solve (--solver steady|auto) -----------------------------------------------
 
 namespace {
 const std::vector<double> kRiserSweep = {0.0075, 0.01, 0.0125, 0.015, 0.0175, 0.02};
@@ -354,7 +354,7 @@ TEST(ContinuumRiserSteady, AbsorbingTZeroStateIsRejected) {
   }
 }
 
-// The open choices figure4's explanation study runs (issue 14 item 3): each does what its key says,
+// The open choices figure4's explanation study runs: each does what its key says,
 // and each keeps mass and momentum conserved.
 TEST(ContinuumRiser, OpenChoicesDoWhatTheirKeysSay) {
   RiserParams p;

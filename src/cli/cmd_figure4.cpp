@@ -1,6 +1,6 @@
 // `cohbench figure4 --out DIR [--quick|--full] [--inputs TABLE] [--json]` — the paper's Figure 4:
 // the DEM riser against the continuum riser fed with the DEM-extracted inputs, with the error
-// table (issue 14; src/figure4/figure4.h, docs/theory-figure4.md).
+// table (src/figure4/figure4.h, docs/theory-figure4.md).
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>

@@ -1,5 +1,5 @@
 // `cohbench riser-dem` — the DEM of the unbounded riser with two-way gas coupling (Sec. 2.2.1,
-// Eqs. 29-31, Table 3): time series, summary (issue 13's --json keys), checkpoints and --resume.
+// Eqs. 29-31, Table 3): time series, summary (the --json keys of docs/theory-riser-dem.md), checkpoints and --resume.
 #include <iostream>
 
 #include "cli/command.h"

@@ -16,7 +16,7 @@
 //          from the nearest observed pair (smallest |i - i'| + |j - j'|; ties: the larger i' + j',
 //          then the smaller i'). Without a `censored` column a nan is an error, as before.
 //          Why: in a dispersed shear flow pairs of two triplets or larger never meet (the rerun
-//          ensemble of issue 12: 0 collisions for (2,5) and every pair of sizes >= 3); their rates
+//          hot-start ensemble: 0 collisions for (2,5) and every pair of sizes >= 3); their rates
 //          n_i n_j d_ij^2 are negligible, but the upper bound of d (up to 0.7 m) is not.
 //   Units: SI, as the column names say.
 #pragma once

@@ -13,7 +13,7 @@
 //          state"), never at a fixed end time. Then every velocity is shifted by the same amount
 //          so that u_g = target_gas_velocity (0.515 m/s, Table 3): the model is Galilean invariant
 //          and the periodic system has no fixed frame (Sec. 2.2.2).
-//   Direct steady solve (issue 14 item 4): the steady state f(z) = 0 of the same right-hand side,
+//   Direct steady solve (--solver steady|auto): the steady state f(z) = 0 of the same right-hand side,
 //          found by pseudo-transient continuation (PTC) [KelleyKeyes1998] with switched evolution
 //          relaxation (SER) of the pseudo time step, i.e. Newton's method on
 //          M (x_new - x)/dt = G(x_new) with dt -> inf as the residual falls, in variables
@@ -147,7 +147,7 @@ RiserResult solve_transient(const RiserRhs& rhs, ProgressSink* progress = nullpt
 /// result is returned with cross_check_same_root = false.
 RiserResult solve_steady(const RiserRhs& rhs, const SteadyOptions& opts = {}, ProgressSink* progress = nullptr);
 
-/// Same as solve_steady(rhs, SteadyOptions{}, progress) (the signature before issue 14 item 4,
+/// Same as solve_steady(rhs, SteadyOptions{}, progress) (the signature from before the direct solve,
 /// whose path was the transient; it is auto now).
 RiserResult solve_steady(const RiserRhs& rhs, ProgressSink* progress);
 

@@ -18,9 +18,9 @@
 //       <gathered u, F> = <u, deposited F> V_cell (the drag work seen by both phases agrees),
 //     each to round-off (tests/coupling_test.cpp).
 //   Why a filter: with cells of 2 d a particle fills 6.5 % of its cell; deposited into one cell
-//     it would see phi ~ 0.065 and a gas that it has slowed itself (../shared/notes/cfd-dem-
-//     riser.md). The filter spreads it over ~(2.5 sigma)^3; what remains of its own disturbance is
-//     removed by the self-response correction (self_response.h).
+//     it would see phi ~ 0.065 and a gas that it has slowed itself (V-RDEM-001: without the
+//     correction a lone particle settles 1.9 % fast). The filter spreads it over ~(2.5 sigma)^3;
+//     what remains of its own disturbance is removed by the self-response correction (self_response.h).
 //   Translation invariance: a quadratic B-spline reproduces the zeroth, first and second moments
 //     exactly wherever the particle sits (Strang-Fix), so the spread of the combined kernel is
 //     sigma^2 + h^2/4 per axis at every position; cloud-in-cell would give sigma^2 + f(1-f) h^2

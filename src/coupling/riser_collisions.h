@@ -1,6 +1,6 @@
 // cohbench coupling — collision outcomes, impact speeds and daughters in the DEM riser: the shear
 // DEM's collision tracker (src/dem/events.h) run on the riser's particles, so that what the
-// continuum assumes about collisions can be measured in the flow it is compared with (issue 14,
+// continuum assumes about collisions can be measured in the flow it is compared with (V-FIG4-001,
 // docs/theory-figure4.md "What the continuum assumes").
 //
 // Model card

@@ -2,7 +2,7 @@
 // checkpoints (bit-exact resume) and optional snapshots. Outputs (all written atomically) in DIR:
 //   timeseries.csv  one row per riser.output_interval: t, phi_i, J_i, theta_i, slip_i, ...
 //   stats.json      cohbench-riser-dem-stats/1: the summary plus the spec and cost split
-//   summary.json    what --json prints (keys of issue 13, docs/theory-riser-dem.md)
+//   summary.json    what --json prints (keys listed in docs/theory-riser-dem.md)
 //   checkpoint.json every riser.checkpoint_interval and at the end
 //   (riser.collision_tracking: summary key "collisions", riser_collisions.h)
 //   snapshots/      particles_NNNNNN.vtk and gas_NNNNNN.vtk (legacy VTK) when asked, indexed with

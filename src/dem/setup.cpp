@@ -1,6 +1,6 @@
 // cohbench dem — the engine's set-up from a scene: random non-overlapping placement (Sec. 2.1.1),
 // the particle physics of either scene (contact, dt rule, capillary cohesion) and the shear scene's
-// DemConfig. Split from system.cpp (issue 13): the engine's dynamics live there, its set-up here.
+// DemConfig. Kept apart from system.cpp: the engine's dynamics live there, its set-up here.
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -567,7 +567,7 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
   }
   report_progress(progress, 1.0, "bootstrap");
   if (U < 2) x.notes.push_back("fewer than two resampling units: no confidence intervals");
-  {  // replicates made under different conventions (docs/conventions.md; issue 12)
+  {  // replicates made under different conventions (docs/conventions.md, docs/theory-events.md)
     bool frames = true, defs = true;
     for (const auto& r : reps) {
       frames = frames && r.temperature_frame == reps.front().temperature_frame;
@@ -576,7 +576,7 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
     if (!frames) x.notes.push_back("replicates take theta in different frames (temperature_frame differs): mixed conventions");
     if (!defs) x.notes.push_back("replicates count collisions by different definitions (collision_definition differs)");
     if (reps.front().collision_definition == "episodes+quarantine")
-      x.notes.push_back("stats.json from before issue 12: collisions touched by a third body were discarded "
+      x.notes.push_back("stats.json from the earlier counting rule: collisions touched by a third body were discarded "
                         "(docs/theory-events.md); d_ij is biased low");
   }
 

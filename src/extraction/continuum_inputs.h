@@ -140,7 +140,7 @@ ContinuumInputs extract_continuum_inputs(const std::vector<ReplicateStats>& reps
 /// The continuum inputs CSV: '#' provenance and settings, one row per pair i <= j, columns
 /// i, j, v_a_crit_m_s, v_b_crit_m_s, d_coll_m, their lo/hi, counts, ω, n, θ, σ², g0, ψ, censor flags.
 Table to_table(const ContinuumInputs& x, const std::string& generator);
-/// The `extract --json` object (keys of issue #6 plus diagnostics).
+/// The `extract --json` object (the keys tests/cli/extract_basic.sh checks, plus diagnostics).
 Json to_json(const ContinuumInputs& x);
 /// gnuplot script of Figure 3 (panels a: v_a,crit, b: v_b,crit, c: d_ij per pair, with error
 /// bars; censored cells drawn as bound markers) reading `csv_name` in the working directory and

@@ -72,7 +72,7 @@ struct IntervalStats {
 struct ReplicateStats {
   std::string source;            ///< file it was read from (provenance)
   std::string commit, date;
-  /// stats.json `temperature_frame` ("measured_profile", issue 12) and `collision_definition`
+  /// stats.json `temperature_frame` ("measured_profile", docs/conventions.md) and `collision_definition`
   /// ("every-onset"); read from files written before them as "imposed_profile" /
   /// "episodes+quarantine"; empty for replicates not read from a file (synthetic).
   std::string temperature_frame, collision_definition;

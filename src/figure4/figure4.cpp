@@ -403,7 +403,7 @@ std::pair<Result, std::vector<continuum::RiserResult>> continuum_run(const conti
 Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 Json num_json(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-/// Item 3 of issue 14: the continuum's open choices and the inputs' intervals against the DEM.
+/// The explanation study: the continuum's open choices and the inputs' intervals against the DEM.
 void explain(Result& res, const scene::Scene& riser_scene, const continuum::ContinuumInputs& in,
              const std::filesystem::path& inputs, const std::vector<double>& eps, const Options& opt, int S,
              const std::vector<continuum::RiserResult>& base) {

@@ -223,7 +223,7 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
 Result continuum_side(const scene::Scene& riser_scene, const std::filesystem::path& inputs = {},
                       const std::vector<double>& eps = {});
 
-/// The --json document of issue 14 (plus extra keys).
+/// The --json document (the keys tests/cli/figure4.sh checks, plus extra keys).
 Json to_json(const Result& r);
 /// The tables behind the figure (each with provenance stamped by the caller or by run()).
 Table dem_table(const Result& r);

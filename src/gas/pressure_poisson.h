@@ -22,14 +22,14 @@
 //     otherwise, independent of the grid. FFTs: FFTW 3 real-to-complex / complex-to-real 3-D
 //     transforms (half the work of a complex transform of real data; planned once per grid with
 //     FFTW_ESTIMATE, so that the plan, and hence every result, is the same in every run: a
-//     measured plan could pick another algorithm and change the round-off). Up to build 023bd1d
+//     measured plan could pick another algorithm and change the round-off). Before FFTW
 //     the transforms were Eigen's unsupported kissfft (complex, 3.5x slower per unfiltered gas
 //     step on the Table 3 grid: benchmarks/results/gas_solver.md); the preconditioner is the same
 //     operator, the iterates differ only in round-off. Stop at relative residual
 //     ||b' - A x|| / ||b'|| <= tolerance. Jacobi and incomplete Cholesky work on an assembled
 //     sparse matrix (pattern built once; update() refills the values from eps_f and refactors).
 //     The FFT solves are matrix-free (PoissonOperator: the stencil loop applies -L_eps from
-//     eps_f/h^2, vectorised along x; update() only stores the coefficients): up to build d9e9bf5
+//     eps_f/h^2, vectorised along x; update() only stores the coefficients): before that
 //     they used the assembled matrix, whose per-step refill and compressed-column product cost more
 //     than the stencil (benchmarks/results/gas_solver.md); the operator is the same, the iterates
 //     differ in round-off.

@@ -26,7 +26,7 @@ void declare_dem_keys(Schema& s) {
   s.integer("shear.oscillations", 5, Range::at_least(1), "number of oscillations per replicate (Sec. 2.1.3)", shear);
   s.real("shear.initial_random_fraction", 4.6, "-", Range::closed(0.0, 1e4),
          "initial random velocity: standard deviation of each component as a fraction of gamma_dot_0 d. 4.6 "
-         "(default) starts near the steady 75 1/s temperature, a hot start that stays dispersed (issue 12, "
+         "(default) starts near the steady 75 1/s temperature, a hot start that stays dispersed (Sec. 2.1.1 in "
          "docs/errata.md); 0.01 is the earlier cold start, whose first 75 1/s interval bonds every particle into "
          "one box-spanning agglomerate that survived all 10 s in 3 of 10 replicates (docs/theory-dem.md sec. 5)",
          shear);

@@ -1,4 +1,4 @@
-# Bad numeric input on every command (issue 12 item 7): exit 2, a message naming the option, the
+# Bad numeric input on every command: exit 2, a message naming the option, the
 # value and the allowed range (the scene key's range where the option sets a key), and nothing
 # written into --out. One check per bad value.
 . "$(dirname "$0")/lib.sh"
@@ -13,10 +13,10 @@ bad() {
 }
 # shear: every case also passes --quick, so that a regression costs seconds, not hours.
 shear_q() { "$CLI" shear --quick --out "$NONE" "$@"; }
-bad "shear --oscillations -1 (issue 12)" "--oscillations = -1: must be in [1, inf)" -- shear_q --oscillations -1
+bad "shear --oscillations -1" "--oscillations = -1: must be in [1, inf)" -- shear_q --oscillations -1
 bad "shear --oscillations 0" "--oscillations = 0: must be in [1, inf)" -- shear_q --oscillations 0
 bad "shear --oscillations 1.5" "'--oscillations'" -- shear_q --oscillations 1.5
-bad "shear --rate -5 --duration 1 (issue 12)" "--rate = -5: must be in [0, inf) 1/s" -- shear_q --rate -5 --duration 1
+bad "shear --rate -5 --duration 1" "--rate = -5: must be in [0, inf) 1/s" -- shear_q --rate -5 --duration 1
 bad "shear --rate nan" "--rate = nan: must be in [0, inf) 1/s" -- shear_q --rate nan --duration 1
 bad "shear --rate inf" "--rate = inf: must be in [0, inf) 1/s" -- shear_q --rate inf --duration 1
 bad "shear --rate abc" "'--rate'" -- shear_q --rate abc --duration 1

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CLI contract of `cohbench extract`: shear --quick x 2 replicates -> extract --json with exactly the
-# issue's keys; table with the contract columns and provenance; bad input exits 2 naming the problem.
+# contract keys; table with the contract columns and provenance; bad input exits 2 naming the problem.
 # Args: $1 = cohbench executable, $2 = source dir.
 set -euo pipefail
 CLI="$1"
@@ -18,7 +18,7 @@ assert len(j["pairs"]) == 15, len(j["pairs"])
 assert j["daughters_scope"] == "all intervals", j["daughters_scope"]
 for k in ["exchange_breakage_fraction", "singlet_only_fraction_without_exchanges"]:
     assert k in j and k + "_ci" in j, k
-# issue 12: the impact-speed comparison with Eq. 26 and Figure 3 in the paper's layout
+# the impact-speed comparison with Eq. 26 and Figure 3 in the paper's layout
 imp = j["impact_speed_11"]
 assert len(imp) == 2 and sorted(x["shear_rate_1_s"] for x in imp) == [75.0, 200.0], imp
 for x in imp:

@@ -1,4 +1,4 @@
-# CLI contract of `cohbench figure4` (issue 14): the --json keys, the files, the bookkeeping of
+# CLI contract of `cohbench figure4`: the --json keys, the files, the bookkeeping of
 # the pipeline, reuse of finished runs, the continuum side equal to `riser-continuum`, and bad input
 # (exit 2, nothing written, nothing already written lost).
 . "$(dirname "$0")/lib.sh"
@@ -20,7 +20,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     checks=$((checks + 1)); [ -s "$TMP/a/$f" ] || { echo "FAIL: $f not drawn"; fails=$((fails + 1)); }
   done
 fi
-# every key of issue 14's --json list, the bookkeeping, and the default inputs (the shipped table)
+# every key of the --json list, the bookkeeping, and the default inputs (the shipped table)
 python3 - "$TMP/a.json" <<'PY' || { echo "FAIL: keys or bookkeeping of the tiny run"; fails=$((fails + 1)); }
 import json, math, sys
 d = json.load(open(sys.argv[1]))

@@ -1,4 +1,4 @@
-# CLI contracts of issue #4: eval drag/success/eeff/collision-frequency/ia with --json.
+# CLI contracts of eval drag/success/eeff/collision-frequency/ia with --json.
 . "$(dirname "$0")/lib.sh"
 # expect_json_value FILE PYEXPR DESCRIPTION : python expression over d (the JSON object) is true
 expect_json_value() {

@@ -1,4 +1,4 @@
-# CLI contract of `cohbench riser-dem` (issue 13): the --json keys, bad input (exit 2, nothing
+# CLI contract of `cohbench riser-dem`: the --json keys, bad input (exit 2, nothing
 # written), and --resume of a stopped run reproducing the uninterrupted one bit for bit.
 . "$(dirname "$0")/lib.sh"
 TINY="--set riser.width=0.001024 --set riser.height=0.002048 --set riser.output_interval=2e-4 --set riser.checkpoint_interval=1e-3"
@@ -6,7 +6,7 @@ expect_rc 0 "help" -- "$CLI" riser-dem --help
 for o in --eps-s --out --duration --particles --replicate --seed --cohesion --threads --quick --json --resume --snapshots; do
   expect_grep "$TMP/out" -- "$o" "help names $o"
 done
-# every key of issue 13's --json list
+# every key of the --json list (docs/theory-riser-dem.md)
 # shellcheck disable=SC2086
 expect_rc 0 "tiny run" -- "$CLI" riser-dem --eps-s 0.01 --out "$TMP/a" --duration 0.004 $TINY --json
 expect_json_keys "$TMP/out" eps_s particles gas_cells simulated_time_s averaging_window_s phi fraction_above_S \

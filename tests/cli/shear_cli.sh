@@ -43,7 +43,7 @@ assert abs(f - s["fraction_particles_above_S"]) <= 1e-12 * max(1.0, f), (f, s["f
 PY
 then echo "FAIL: per-interval daughters / fraction above S"; fails=$((fails + 1)); fi
 expect_grep "$TMP/a/timeseries.csv" "t_s,shear_rate_1_s,theta_m2_s2,T_J" "time-series header"
-# Issue 12: every onset between distinct bodies is accounted for; the paper's temperature frame;
+# Every onset between distinct bodies is accounted for; the paper's temperature frame;
 # the singlet-singlet impact-speed histogram.
 checks=$((checks + 1))
 if ! python3 - "$TMP/a/stats.json" "$TMP/a.summary" <<'PY'

@@ -20,7 +20,7 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;                 // statistical acceptance from the bootstrap CI
 constexpr double kSoftnessAllowance = 0.003;    // soft-sphere effective-diameter shift (V-LE-002 README)
-constexpr double kCountedFraction = 0.97;       // issue 12: >= 97 % of onsets counted as collisions
+constexpr double kCountedFraction = 0.97;       // >= 97 % of onsets counted as collisions
 }  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas gives d_11 = true diameter") {
@@ -86,7 +86,7 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
   res.add(check_rel("d_11 from the extraction [m]", d.value, spec.diameter_m, tol, 0.0,
                     "3 sigma (bootstrap) + 0.3% soft-sphere shift + PY-vs-CS g0 shift " + format_number(shift)));
   res.add(check_ge("tracked collisions / engine contact onsets", tracked / onsets, kCountedFraction,
-                   "every onset between distinct bodies is one collision (issue 12); multi-contacts and "
+                   "every onset between distinct bodies is one collision (docs/theory-events.md); multi-contacts and "
                    "contacts re-formed within one sample interval make the rest"));
   res.add(check_true("no (1,1) agglomeration or breakage in an elastic non-cohesive gas", non_rebounds == 0,
                      "two singlets can only rebound"));

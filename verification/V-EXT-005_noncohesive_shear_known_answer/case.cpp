@@ -3,7 +3,7 @@
 // `cohbench extract` does (never a side path). Without cohesion nothing can stick, every onset
 // between two distinct bodies is a collision, and inverting Eq. (17) with the measured θ must give
 // the particle diameter: d_11 = d_1. The cohesive paper scene is run as well and must count every
-// onset between distinct bodies as one collision with one outcome (issue 12).
+// onset between distinct bodies as one collision with one outcome (docs/theory-events.md).
 //
 // Run: cohbench verify --filter V-EXT-005 [--quick]
 #include <cmath>
@@ -24,8 +24,8 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;                // statistical acceptance
 constexpr double kSoftnessAllowance = 0.003;   // soft-sphere effective-diameter shift (V-LE-002 README)
-constexpr double kCountedFraction = 0.97;      // issue 12: >= 97 % of the onsets counted as collisions
-constexpr double kAim = 0.03;                  // issue 12: d_11 within 3 % of d_1
+constexpr double kCountedFraction = 0.97;      // >= 97 % of the onsets counted as collisions
+constexpr double kAim = 0.03;                  // aim: d_11 within 3 % of d_1
 
 struct Depthed {
   int replicates;
@@ -35,7 +35,7 @@ struct Depthed {
 };
 Depthed depth_of(Depth d) {
   if (d == Depth::Quick) return {2, 0.06, 1, 200};
-  if (d == Depth::Default) return {2, 0.25, 2, 471};  // the issue's reproduction command
+  if (d == Depth::Default) return {2, 0.25, 2, 471};  // the reported reproduction command
   return {10, 1.0, 5, 471};                           // the paper's ensemble
 }
 
@@ -120,7 +120,7 @@ COHBENCH_VERIFICATION_CASE(V_EXT_005, "V-EXT-005",
   res.add(check_rel("d_11 from shear -> extract (per-interval), cohesion off [m]", d, d1, tol, 0.0,
                     "3 sigma (max of bootstrap, Poisson) + 0.3 % soft-sphere shift + PY-vs-CS g0 shift " +
                         format_number(g_shift)));
-  res.add(check_le("|d_11 / d_1 - 1| (issue 12 aim)", std::abs(d / d1 - 1.0), kAim, "aim: within 3 %"));
+  res.add(check_le("|d_11 / d_1 - 1| (aim)", std::abs(d / d1 - 1.0), kAim, "aim: within 3 %"));
   // Pooled: d_pool^2 / d^2 = sum_k E_k n_k^2 sqrt(theta_k) / (sum_k E_k n_pool^2 sqrt(theta_pool)),
   // k over (replicate, interval) cells (g0 and sizes fixed: a non-cohesive gas at one eps).
   double sE = 0, sEn = 0, sEnt = 0, sEn2rt = 0;

@@ -1,4 +1,4 @@
-// V-FIG4-001 — Figure 4's pipeline (issue 14): the DEM riser and the continuum riser at the same
+// V-FIG4-001 — Figure 4's pipeline: the DEM riser and the continuum riser at the same
 // eps_s through `figure4::run`, the code path of `cohbench figure4`.
 //
 // Quick (CTest): the figure4 --quick box (12 x 56 x 12 cells) for 0.02 s at eps_s = 0.0075 and 0.02.

@@ -268,10 +268,10 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
                         (second->outcome == Outcome::Agglomeration) == (o.final_sizes.size() == 1);
         r.add(check_true("stuck pair hit after its contact: (1,1) agglomeration, then a (1,2) collision matching "
                          "the final state" + tag,
-                         ok, "no collision is discarded (issue 12)"));
+                         ok, "no collision is discarded"));
       } else {
         r.add(check_true("stuck pair hit during its contact: both collisions counted, one outcome each" + tag,
-                         counted, "every onset is one collision (issue 12); the first is flagged overlapped"));
+                         counted, "every onset is one collision; the first is flagged overlapped"));
       }
     }
   }

@@ -1,5 +1,5 @@
 // V-RDEM-001 — one particle in the gas-coupled riser settles at the isolated-sphere terminal slip
-// of App. A's drag, wherever it starts relative to the grid (issue 13; docs/theory-riser-dem.md).
+// of App. A's drag, wherever it starts relative to the grid (docs/theory-riser-dem.md).
 //
 // Scene: the riser scene (Table 3 air, Table 1 particle, cells of 2 d_1, Gaussian filter sigma =
 // 3 d_1, self-response correction on) in a reduced periodic box of 12 x 48 x 12 cells (1.536 x
@@ -10,7 +10,7 @@
 // Reference: s_t from 3 pi mu d F(0, Re(s_t)) s_t = V_p (rho_s - rho_g) g V_g / V (GSL Brent).
 // Measured: s = <u_g> - v_p (box-mean interstitial gas velocity minus the particle velocity),
 // averaged over the last 40 % of the run.
-// Checks: |s / s_t - 1| <= 1 % at every start position (issue 13's bound); the spread between the
+// Checks: |s / s_t - 1| <= 1 % at every start position (the coupling's acceptance bound); the spread between the
 // positions <= 0.5 %; momentum and gas volume to round-off. Without the correction (default depth,
 // reported) the particle sees its own disturbance and settles faster.
 //
@@ -29,7 +29,7 @@ using namespace cohbench;
 using namespace cohbench::verify;
 
 namespace {
-constexpr double kSlipTol = 0.01;      // issue 13: terminal slip within 1 %
+constexpr double kSlipTol = 0.01;      // acceptance bound: terminal slip within 1 %
 constexpr double kSpreadTol = 0.005;   // position independence (the kernel varies by 0.46 % x ~0.15)
 constexpr double kMomentumTol = 1e-10; // round-off over ~4000 coupled steps
 constexpr double kH = 128e-6;          // cell = 2 d_1 [m]
@@ -97,7 +97,7 @@ COHBENCH_VERIFICATION_CASE(V_RDEM_001, "V-RDEM-001", "riser DEM: one particle se
     worst_mom = std::max(worst_mom, a.momentum), worst_mass = std::max(worst_mass, a.mass);
     r.add(check_rel("slip vs isolated terminal slip, start (" + format_number(f[0]) + ", " + format_number(f[1]) + ", " +
                         format_number(f[2]) + ") cells",
-                    a.slip, a.slip_t, kSlipTol, 0.0, "issue 13: the isolated App. A value within 1 %"));
+                    a.slip, a.slip_t, kSlipTol, 0.0, "the isolated App. A value within 1 %"));
     t.add_text_row({format_number(f[0]), format_number(f[1]), format_number(f[2]), "on", format_number(a.slip),
                     format_number(a.slip_t), format_number(e)});
     if (ctx.progress) ctx.progress->update(0.0, "V-RDEM-001 start " + format_number(f[0]));

@@ -11,4 +11,4 @@ set xlabel 'run (start position; the last bar of the default depth: correction o
 set yrange [-3:3]
 set grid y
 plot 'V-RDEM-001.csv' every ::1 using ($7*100):xtic(sprintf("%s,%s,%s %s", strcol(1), strcol(2), strcol(3), strcol(4))) title 'slip error', \
-     1 with lines lt 0 title '+-1 % (issue 13)', -1 with lines lt 0 notitle
+     1 with lines lt 0 title '+-1 % (bound)', -1 with lines lt 0 notitle

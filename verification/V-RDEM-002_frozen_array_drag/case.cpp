@@ -1,6 +1,6 @@
 // V-RDEM-002 — a frozen random array of particles in the gas-coupled riser, driven by the mean
 // pressure gradient: the mean drag per particle equals App. A's F(phi, Re) at the box's solids
-// fraction and the measured mean slip (issue 13; docs/theory-riser-dem.md).
+// fraction and the measured mean slip (docs/theory-riser-dem.md).
 //
 // Scene: riser scene, reduced periodic box of 12 x 48 x 12 cells (1.536 x 6.144 x 1.536 mm;
 // --quick: 8 x 32 x 8), a
@@ -9,7 +9,7 @@
 // the gas's momentum balance fixes the total drag (the particles' buoyant weight x eps_g); the
 // slip it takes is what the coupled scheme predicts. Reference: 3 pi mu d (1 - eps_s)^2 F(eps_s,
 // Re(<u_g>)) <u_g>, <u_g> the box-mean interstitial gas velocity (App. A, the continuum's code).
-// Checks: measured mean drag per particle / reference within 2 % at both eps_s (issue 13); the
+// Checks: measured mean drag per particle / reference within 2 % at both eps_s (the coupling's acceptance bound); the
 // drag equals the force balance (buoyant weight x eps_g) within 0.5 % (steady). Reported: eps_s =
 // 0.01, App. A's branch switch, with phi local (each particle its filtered value) and mean.
 //
@@ -28,7 +28,7 @@ using namespace cohbench;
 using namespace cohbench::verify;
 
 namespace {
-constexpr double kDragTol = 0.02;     // issue 13
+constexpr double kDragTol = 0.02;     // acceptance bound
 constexpr double kSteadyTol = 0.005;  // the gas relaxes in rho_g/(n beta) ~ 1 ms; the run is 30 ms
 constexpr double kH = 128e-6;
 
@@ -80,7 +80,7 @@ COHBENCH_VERIFICATION_CASE(V_RDEM_002, "V-RDEM-002", "riser DEM: frozen random a
   for (double e : eps) {
     const Run a = frozen(e, "local", cells);
     r.add(check_rel("eps_s = " + format_number(e) + ": mean drag per particle vs App. A at the mean slip", a.drag,
-                    a.reference, kDragTol, 0.0, "issue 13: within 2 %"));
+                    a.reference, kDragTol, 0.0, "within 2 %"));
     r.add(check_rel("eps_s = " + format_number(e) + ": mean drag vs the steady force balance", a.drag, a.balance,
                     kSteadyTol, 0.0, "steady: the drag carries the buoyant weight x eps_g"));
     t.add_text_row({format_number(e), "local", std::to_string(a.particles), format_number(a.slip), format_number(a.drag),

@@ -1,6 +1,6 @@
 // Reference generators (long-running): Figure 4 of the paper at full depth — the DEM riser at each
 // eps_s of the riser scene's sweep on the Table 3 box for riser.duration (1 s), and the continuum
-// riser at the same eps_s with the shipped ensemble inputs table (issue 14 item 2).
+// riser at the same eps_s with the shipped ensemble inputs table.
 //
 // figure4-dem calls figure4::run (the code path of `cohbench figure4 --full --out DIR`); the DEM runs live
 // in DIR = $COHBENCH_FIGURE4_DIR (default <source tree>/runs/figure4-full): each is run, resumed from its
