@@ -86,10 +86,21 @@ GasRunResult run_gas(const GasRunSpec& spec, ProgressSink* progress) {
   UnionFind uf;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> bonds;
   double t_window_end = HUGE_VAL;  // collisions starting after the window are not counted
+  double singlet_samples = 0, singlet_count = 0, singlet_c2 = 0;  // window samples of the singlets
   auto track = [&](bool count) {
     bonds.clear();
     for (const auto& [i, j] : sys.bonded_pairs()) bonds.emplace_back(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
     find_agglomerates(static_cast<std::size_t>(sys.size()), bonds, agg, uf);
+    if (count) {  // n_1 and theta_1 as the shear statistics sample them (observe_snapshot.h)
+      singlet_samples += 1;
+      for (const auto& m : agg.members) {
+        if (m.size() != 1) continue;
+        const int p = static_cast<int>(m[0]);
+        const double cx = sys.vx()[p] - sys.streaming(sys.y()[p]), cy = sys.vy()[p], cz = sys.vz()[p];
+        singlet_count += 1;
+        singlet_c2 += cx * cx + cy * cy + cz * cz;
+      }
+    }
     const auto started0 = tracker.counts().collisions_started;
     tracker.observe(sys.time(), agg, bonds);
     if (count) r.tracked_started += static_cast<double>(tracker.counts().collisions_started - started0);
@@ -123,6 +134,10 @@ GasRunResult run_gas(const GasRunSpec& spec, ProgressSink* progress) {
   }
   const double duration = sys.time() - t0;
   r.steps = sys.steps();
+  if (singlet_samples > 0) {
+    r.mean_singlet_number_density_m3 = singlet_count / singlet_samples / volume;
+    r.mean_singlet_theta_m2_s2 = singlet_count > 0 ? singlet_c2 / (3.0 * singlet_count) : 0.0;  // theta = <C.C>/3
+  }
   // Collisions started in the window are followed to their outcome (bounded by tau_max); the
   // extra steps are not part of the window (nor of r.steps).
   t_window_end = sys.time();

@@ -68,6 +68,13 @@ struct GasRunResult {
   double tracked_collisions = 0, tracked_agglomerations = 0, tracked_breakages = 0, tracked_rebounds = 0;
   double tracked_with_clusters = 0;
   double tracked_started = 0;                      ///< body-pair onsets in the window (tracker)
+  /// track_collisions: the singlets' time-averaged number density [1/m^3] and temperature
+  /// [m^2/s^2] over the tracker's samples in the window: bodies of the bond graph with one member,
+  /// as `cohbench shear` writes n_1 and theta_1 (a particle touching another is not a singlet while
+  /// the contact lasts). The (1,1) collisions pair with n_1, not with N/V: Eq. (17) for
+  /// singlet-singlet collisions is omega_11 = 2 n_1^2 d^2 g0 sqrt(pi theta).
+  double mean_singlet_number_density_m3 = 0;
+  double mean_singlet_theta_m2_s2 = 0;
   double particle_steps_per_second = 0;            ///< wall-clock throughput of the whole run
   CostSplit cost;
 };

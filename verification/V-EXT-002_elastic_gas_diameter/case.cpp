@@ -5,6 +5,7 @@
 // extraction's default) must equal the true particle diameter.
 //
 // Run: cohbench verify --filter V-EXT-002 [--quick]
+#include <algorithm>
 #include <cmath>
 
 #include "core/table.h"
@@ -20,19 +21,26 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;                 // statistical acceptance from the bootstrap CI
 constexpr double kSoftnessAllowance = 0.003;    // soft-sphere effective-diameter shift (V-LE-002 README)
-constexpr double kCountedFraction = 0.97;       // issue 12: >= 97 % of onsets counted as collisions
+constexpr double kCountedFraction = 0.97;       // >= 97 % of onsets counted as collisions
+// Fixed cap on |d_11/d - 1| (README): Eq. (17) gives omega ~ d^2, so 2 % in d is 4 % in the
+// collision frequency, the size of the physical effects the extraction exists to resolve (the
+// soft-sphere singlet depletion found here was 2 %). The tolerance (3 sigma + the known shifts)
+// must fit inside it, else the case is inconclusive.
+constexpr double kCap = 0.02;
 }  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas gives d_11 = true diameter") {
   CaseResult res;
   const bool quick = ctx.depth == Depth::Quick;
-  const int replicates = quick ? 3 : ctx.depth == Depth::Default ? 5 : 10;
+  // quick: 4 x 200 x 14 ms (~15,000 collisions, Poisson 0.4 % on d); default 5 x 471 x 20 ms
+  // (~62,000); full 10 x 471 x 20 ms: each depth's 3 sigma + shifts inside kCap (README).
+  const int replicates = quick ? 4 : ctx.depth == Depth::Default ? 5 : 10;
   std::vector<extraction::ReplicateStats> reps;
   dem::GasRunSpec spec;
   spec.particles = quick ? 200 : 471;
   spec.restitution = 1.0;
   spec.theta0_m2_s2 = 1e-2;
-  spec.duration_s = quick ? 0.004 : 0.02;
+  spec.duration_s = quick ? 0.014 : 0.02;
   spec.samples = 100;
   spec.threads = ctx.threads;
   spec.track_collisions = true;  // collisions counted by the shear pipeline's tracker
@@ -55,9 +63,14 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
     extraction::IntervalStats iv;
     iv.sampled_time_s = spec.duration_s;
     iv.exposure_m3_s = spec.duration_s * box_volume;
+    // theta of all particles, theta_1 and n_1 of the singlets (bodies of one particle), as
+    // `cohbench shear` writes them: the tracker's (1,1) collisions are those between two bodies
+    // that are singlets at the onset, so they pair with n_1, not with N/V (a particle touching
+    // another is part of a two-particle body while the contact lasts; pairing the (1,1) count with
+    // N/V made the count 4 % low against Eq. 17 and d_11 2 % low: README, "Finding").
     iv.theta_particle_m2_s2 = run.mean_theta_m2_s2;
-    iv.theta_by_size_m2_s2 = {run.mean_theta_m2_s2};
-    iv.number_density_m3 = {run.number_density_m3};
+    iv.theta_by_size_m2_s2 = {run.mean_singlet_theta_m2_s2};
+    iv.number_density_m3 = {run.mean_singlet_number_density_m3};
     extraction::PairCounts c;  // from dem::EventTracker, the counts `cohbench shear` writes
     c.collisions = run.tracked_collisions;
     c.agglomerations = run.tracked_agglomerations;
@@ -81,12 +94,18 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
   const double phi = spec.solids_fraction;
   const double g_py = kinetic::lebowitz_g0({spec.diameter_m}, {phi}, 0, 0);
   const double shift = std::abs(std::sqrt(kinetic::carnahan_starling_g0(phi) / g_py) - 1.0);
-  const double half_ci = 0.5 * (d.hi - d.lo) / d.value;  // ~1.96 sigma, relative
-  const double tol = kSigmas * half_ci / 1.96 + kSoftnessAllowance + shift;
-  res.add(check_rel("d_11 from the extraction [m]", d.value, spec.diameter_m, tol, 0.0,
-                    "3 sigma (bootstrap) + 0.3% soft-sphere shift + PY-vs-CS g0 shift " + format_number(shift)));
+  // sigma: the larger of the bootstrap over replicates and the Poisson error of the count (a few
+  // replicates can make the bootstrap interval too narrow by chance).
+  const double half_ci = 0.5 * (d.hi - d.lo) / d.value / 1.96;  // ~1 sigma, relative
+  const double poisson = 0.5 / std::sqrt(std::max(1.0, x.pairs[0].collisions));
+  const double tol = kSigmas * std::max(half_ci, poisson) + kSoftnessAllowance + shift;
+  res.add(check_le("statistical tolerance on d_11 inside its cap (else inconclusive)", tol, kCap,
+                   "3 sigma + 0.3% soft-sphere + PY-vs-CS g0 shift must resolve a 2% bias; more replicates if not"));
+  res.add(check_rel("d_11 from the extraction [m]", d.value, spec.diameter_m, std::min(tol, kCap), 0.0,
+                    "3 sigma (max of bootstrap, Poisson) + 0.3% soft-sphere shift + PY-vs-CS g0 shift " +
+                        format_number(shift) + ", capped at 2%"));
   res.add(check_ge("tracked collisions / engine contact onsets", tracked / onsets, kCountedFraction,
-                   "every onset between distinct bodies is one collision (issue 12); multi-contacts and "
+                   "every onset between distinct bodies is one collision; multi-contacts and "
                    "contacts re-formed within one sample interval make the rest"));
   res.add(check_true("no (1,1) agglomeration or breakage in an elastic non-cohesive gas", non_rebounds == 0,
                      "two singlets can only rebound"));
@@ -108,6 +127,11 @@ COHBENCH_VERIFICATION_CASE(V_EXT_002, "V-EXT-002", "extraction: DEM elastic gas 
                       " engine onsets (" + format_number(tracked / onsets) + ")");
   res.notes.push_back("d_11/d = " + format_number(d.value / spec.diameter_m) + ", 95% CI [" +
                       format_number(d.lo / spec.diameter_m) + ", " + format_number(d.hi / spec.diameter_m) + "], g0 PY " +
-                      format_number(g_py));
+                      format_number(g_py) + ", tolerance " + format_number(tol) + " (cap " + format_number(kCap) + ")");
+  double n1 = 0, n_all = 0;
+  for (const auto& r : reps) n1 += r.intervals[0].number_density_m3[0] / static_cast<double>(reps.size());
+  n_all = spec.particles / box_volume;
+  res.notes.push_back("singlet number density n_1 / (N/V) = " + format_number(n1 / n_all) +
+                      " (particles in contact are two-particle bodies while it lasts)");
   return res;
 }
