@@ -3,6 +3,7 @@
 // Carnahan-Starling g0) returns the true particle diameter within its statistical error.
 //
 // Run: cohbench verify --filter V-LE-002
+#include <algorithm>
 #include <cmath>
 
 #include "core/table.h"
@@ -16,16 +17,17 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;             // statistical acceptance (Poisson error of the count)
 constexpr double kSoftnessAllowance = 0.003;  // soft-sphere effective-diameter shift (README)
+constexpr double kCap = 0.02;  // fixed cap on |d/d_true - 1|: 4 % in omega ~ d^2 (README)
 }  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_LE_002, "V-LE-002", "elastic gas: energy conservation; Eq. 17 inversion returns d") {
   CaseResult r;
   const bool quick = ctx.depth == Depth::Quick;
   dem::GasRunSpec spec;
-  spec.particles = quick ? 200 : 471;
+  spec.particles = 471;  // quick as well: ~13,000 collisions in 20 ms keep 3 sigma inside the cap
   spec.restitution = 1.0;
   spec.theta0_m2_s2 = 1e-2;
-  spec.duration_s = quick ? 0.008 : (ctx.depth == Depth::Full ? 0.2 : 0.04);
+  spec.duration_s = quick ? 0.02 : (ctx.depth == Depth::Full ? 0.2 : 0.04);
   spec.samples = 200;
   spec.seed = ctx.seed;
   spec.threads = ctx.threads;
@@ -35,9 +37,12 @@ COHBENCH_VERIFICATION_CASE(V_LE_002, "V-LE-002", "elastic gas: energy conservati
   const double sigma2 = kinetic::relative_velocity_variance(run.mean_theta_m2_s2, 3, run.mean_theta_m2_s2, 3);
   const double d_meas = kinetic::collision_diameter_from_omega_cs(run.collision_rate_m3_s, run.number_density_m3, sigma2);
   const double rel_stat = 0.5 / std::sqrt(run.collisions_total);  // d ~ omega^{1/2} (g0 varies slowly)
+  const double tol = kSigmas * rel_stat + kSoftnessAllowance;
+  r.add(check_le("statistical tolerance on d inside its cap (else inconclusive)", tol, kCap,
+                 "3 sigma Poisson + 0.3% soft-sphere shift must resolve a 2% bias in d"));
   r.add(check_rel("collision diameter from Eq. 17 [m] (" + std::to_string(static_cast<long long>(run.collisions_total)) +
                       " collisions)",
-                  d_meas, spec.diameter_m, kSigmas * rel_stat + kSoftnessAllowance, 0.0,
+                  d_meas, spec.diameter_m, std::min(tol, kCap), 0.0,
                   "3 sigma Poisson error of the count + 0.3% soft-sphere diameter shift"));
   r.add(check_le("max |E(t) - E(0)| / E(0)", run.max_energy_deviation_rel, quick ? 2e-3 : 5e-3,
                  "semi-implicit Euler at t_c/50: bounded error per contact, no secular drift (README)"));
