@@ -3,9 +3,10 @@
 // `cohbench extract` does (never a side path). Without cohesion nothing can stick, every onset
 // between two distinct bodies is a collision, and inverting Eq. (17) with the measured θ must give
 // the particle diameter: d_11 = d_1. The cohesive paper scene is run as well and must count every
-// onset between distinct bodies as one collision with one outcome (issue 12).
+// onset between distinct bodies as one collision with one outcome.
 //
 // Run: cohbench verify --filter V-EXT-005 [--quick]
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -24,8 +25,9 @@ using namespace cohbench::verify;
 namespace {
 constexpr double kSigmas = 3.0;                // statistical acceptance
 constexpr double kSoftnessAllowance = 0.003;   // soft-sphere effective-diameter shift (V-LE-002 README)
-constexpr double kCountedFraction = 0.97;      // issue 12: >= 97 % of the onsets counted as collisions
-constexpr double kAim = 0.03;                  // issue 12: d_11 within 3 % of d_1
+constexpr double kCountedFraction = 0.97;      // >= 97 % of the onsets counted as collisions
+constexpr double kAim = 0.03;                  // d_11 within 3 % of d_1 (the original aim)
+constexpr double kCap = 0.02;                  // fixed cap on the d_11 tolerance: 4 % in omega ~ d^2 (README)
 
 struct Depthed {
   int replicates;
@@ -35,7 +37,7 @@ struct Depthed {
 };
 Depthed depth_of(Depth d) {
   if (d == Depth::Quick) return {2, 0.06, 1, 200};
-  if (d == Depth::Default) return {2, 0.25, 2, 471};  // the issue's reproduction command
+  if (d == Depth::Default) return {2, 0.25, 2, 471};  // the depth the measured d_11 bias was first reproduced at
   return {10, 1.0, 5, 471};                           // the paper's ensemble
 }
 
@@ -117,10 +119,12 @@ COHBENCH_VERIFICATION_CASE(V_EXT_005, "V-EXT-005",
   const double g_py = kinetic::lebowitz_g0({d1}, {eps}, 0, 0);
   const double g_shift = std::abs(std::sqrt(kinetic::carnahan_starling_g0(eps) / g_py) - 1.0);
   const double tol = kSigmas * std::max(half_ci, poisson) + kSoftnessAllowance + g_shift;
-  res.add(check_rel("d_11 from shear -> extract (per-interval), cohesion off [m]", d, d1, tol, 0.0,
+  res.add(check_le("statistical tolerance on d_11 inside its cap (else inconclusive)", tol, kCap,
+                   "3 sigma + 0.3% soft-sphere + PY-vs-CS g0 shift must resolve a 2% bias in d_11"));
+  res.add(check_rel("d_11 from shear -> extract (per-interval), cohesion off [m]", d, d1, std::min(tol, kCap), 0.0,
                     "3 sigma (max of bootstrap, Poisson) + 0.3 % soft-sphere shift + PY-vs-CS g0 shift " +
                         format_number(g_shift)));
-  res.add(check_le("|d_11 / d_1 - 1| (issue 12 aim)", std::abs(d / d1 - 1.0), kAim, "aim: within 3 %"));
+  res.add(check_le("|d_11 / d_1 - 1| (the 3 % aim)", std::abs(d / d1 - 1.0), kAim, "aim: within 3 %"));
   // Pooled: d_pool^2 / d^2 = sum_k E_k n_k^2 sqrt(theta_k) / (sum_k E_k n_pool^2 sqrt(theta_pool)),
   // k over (replicate, interval) cells (g0 and sizes fixed: a non-cohesive gas at one eps).
   double sE = 0, sEn = 0, sEnt = 0, sEn2rt = 0;
