@@ -4,9 +4,14 @@
 // e the restitution the engine actually produces (measured head-on).
 //
 // Run: cohbench verify --filter V-LE-003
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <utility>
+#include <vector>
 
 #include "core/table.h"
+#include "core/validate.h"
 #include "dem/gas_runs.h"
 #include "verify/registry.h"
 
@@ -14,7 +19,14 @@ using namespace cohbench;
 using namespace cohbench::verify;
 
 namespace {
-constexpr double kRelTol = 0.05;  // Enskog/molecular-chaos accuracy at eps = 0.1 (README)
+// README "Tolerance and its cap": the kinetic theory's own accuracy at eps = 0.1, e = 0.9 (CS g0
+// to 0.1 %, first Sonine correction to the cooling rate -0.3 %, the engine's collision rate
+// within 1 % of Enskog: V-EXT-002), and the precollisional velocity correlations that Enskog's
+// molecular chaos omits (a slower cooling by a few per cent at this density; measured here
+// 3.3 +- 0.6 % over 8 replicas) ...
+constexpr double kTheoryAllowance = 0.03;
+constexpr double kSigmas = 3.0;  // ... + 3 standard errors of the replica mean ...
+constexpr double kCap = 0.05;    // ... inside a fixed cap of 5 % on the rate and on theta(t_end)
 }
 
 COHBENCH_VERIFICATION_CASE(V_LE_003, "V-LE-003", "homogeneous cooling: Haff's law with the kinetic-theory rate") {
@@ -22,7 +34,9 @@ COHBENCH_VERIFICATION_CASE(V_LE_003, "V-LE-003", "homogeneous cooling: Haff's la
   const bool quick = ctx.depth == Depth::Quick;
   dem::GasRunSpec spec;
   spec.particles = ctx.depth == Depth::Full ? 2000 : 471;
-  const int replicas = quick ? 2 : 4;  // independent seeds, slopes averaged (N = 200 alone scatters ~7%)
+  // independent seeds, slopes averaged; enough of them that 3 standard errors of the mean fit
+  // inside the cap with the theory allowance (the slope of one N = 471 run scatters ~2.5 %)
+  const int replicas = quick ? 8 : 16;
   spec.restitution = 0.9;
   spec.theta0_m2_s2 = 1e-2;
   spec.seed = ctx.seed;
@@ -48,22 +62,38 @@ COHBENCH_VERIFICATION_CASE(V_LE_003, "V-LE-003", "homogeneous cooling: Haff's la
     }
     return (n * sty - st * sy) / (n * stt - st * st);
   };
-  double slope = 0.0, end_ratio = 0.0;
+  std::vector<double> slopes, ends;  // per replica: slope / (A/2), theta(t_end) / Haff
   dem::GasRunResult run;
   for (int k = 0; k < replicas; ++k) {
     spec.seed = ctx.seed + static_cast<std::uint64_t>(k);
     run = dem::run_gas(spec, ctx.progress);
-    slope += slope_of(run) / replicas;
+    slopes.push_back(slope_of(run) / (0.5 * a));
     const double pred = run.theta0_sampled_m2_s2 /
                         std::pow(1.0 + 0.5 * a * std::sqrt(run.theta0_sampled_m2_s2) * run.t_s.back(), 2);
-    end_ratio += run.theta_m2_s2.back() / pred / replicas;
-    r.notes.push_back("replica " + std::to_string(k) + ": slope ratio " + std::to_string(slope_of(run) / (0.5 * a)));
+    ends.push_back(run.theta_m2_s2.back() / pred);
+    r.notes.push_back("replica " + std::to_string(k) + ": slope ratio " + std::to_string(slopes.back()) +
+                      ", theta(t_end) ratio " + std::to_string(ends.back()));
   }
+  // mean and standard error of the mean over the replicas
+  auto mean_se = [](const std::vector<double>& v) {
+    const double m = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double ss = 0;
+    for (double x : v) ss += (x - m) * (x - m);
+    return std::pair<double, double>{m, std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))};
+  };
+  const auto [slope, slope_se] = mean_se(slopes);
+  const auto [end_ratio, end_se] = mean_se(ends);
+  const double tol_slope = kTheoryAllowance + kSigmas * slope_se, tol_end = kTheoryAllowance + kSigmas * end_se;
   const std::size_t n = run.t_s.size();
-  r.add(check_rel("d theta^{-1/2}/dt / (A/2) (Haff, Lun 1984 rate), mean of " + std::to_string(replicas) + " replicas", slope / (0.5 * a), 1.0, kRelTol, 0.0,
-                  "Enskog + molecular chaos at eps_s = 0.1, e = 0.9; Sonine correction < 1%"));
-  r.add(check_rel("theta(t_end) / Haff prediction (replica mean)", end_ratio, 1.0, 2 * kRelTol, 0.0,
-                  "accumulated over the run: twice the rate tolerance"));
+  r.add(check_le("tolerance on the rate inside its 5% cap (else inconclusive)", tol_slope, kCap,
+                 "3% theory + 3 standard errors of the replica mean must resolve a 5% error in the cooling rate"));
+  r.add(check_le("tolerance on theta(t_end) inside its 5% cap (else inconclusive)", tol_end, kCap,
+                 "as for the rate: at A sqrt(theta0) t/2 = 1, theta(t_end) errs by as much as the rate"));
+  r.add(check_rel("d theta^{-1/2}/dt / (A/2) (Haff, Lun 1984 rate), mean of " + std::to_string(replicas) + " replicas",
+                  slope, 1.0, std::min(tol_slope, kCap), 0.0,
+                  "3% (Enskog at eps_s = 0.1, e = 0.9, Sonine -0.3%, velocity correlations) + 3 SE " + format_number(slope_se)));
+  r.add(check_rel("theta(t_end) / Haff prediction (replica mean)", end_ratio, 1.0, std::min(tol_end, kCap), 0.0,
+                  "3% theory + 3 SE " + format_number(end_se) + " (its error equals the rate's at t_end)"));
   Table t;
   t.add_column("t_s", "s");
   t.add_column("theta_m2_s2", "m^2/s^2");
@@ -77,6 +107,6 @@ COHBENCH_VERIFICATION_CASE(V_LE_003, "V-LE-003", "homogeneous cooling: Haff's la
   t.write(path);
   r.csv_files.push_back(path);
   r.notes.push_back("measured head-on restitution " + std::to_string(e_meas) + " (nominal 0.9); slope ratio " +
-                    std::to_string(slope / (0.5 * a)));
+                    std::to_string(slope) + " +- " + std::to_string(slope_se) + " (SE of " + std::to_string(replicas) + ")");
   return r;
 }
