@@ -5,12 +5,14 @@
 // replica scatter / sqrt(R), which the block error of one run understated (README).
 //
 // Run: cohbench verify --filter V-LE-004
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
 
 #include "core/rng.h"
 #include "core/table.h"
+#include "core/validate.h"
 #include "dem/gas_runs.h"
 #include "verify/registry.h"
 
@@ -18,7 +20,11 @@ using namespace cohbench;
 using namespace cohbench::verify;
 
 namespace {
-constexpr double kRelTol = 0.15;  // Lun 1984 (Navier-Stokes order, Maxwellian) in simple shear (README)
+// README "Tolerance and its cap": Lun et al. (1984) is first-order Chapman-Enskog about a
+// Maxwellian; in simple shear at e = 0.97, eps = 0.1 its temperature is good to about 5 % ...
+constexpr double kTheoryAllowance = 0.05;
+constexpr double kSigmas = 3.0;  // ... + 3 standard errors of the replica mean ...
+constexpr double kCap = 0.10;    // ... inside a fixed cap of 10 % on theta_DEM / theta_Lun
 }
 
 COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun et al. (1984) at 75 and 200 1/s") {
@@ -32,8 +38,10 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
   t.add_column("ratio", "-");
   t.add_column("replicas", "-");
   t.add_column("ratio_stderr", "-");
-  // Replicas: 2 (quick), 4 (default), 1 (full: 20 relaxation times of N = 471 each).
-  const int replicas = quick ? 2 : (ctx.depth == Depth::Full ? 1 : 4);
+  // Replicas: enough that 3 standard errors of the mean fit inside the cap beside the theory
+  // allowance (one replica's ratio scatters ~5 %): 8 (quick), 12 (default), 3 (full: 20
+  // relaxation times of N = 471 each).
+  const int replicas = quick ? 8 : (ctx.depth == Depth::Full ? 3 : 12);
   std::vector<double> rates = quick ? std::vector<double>{200.0} : std::vector<double>{75.0, 200.0};
   for (double rate : rates) {
     dem::GasRunSpec spec;
@@ -48,8 +56,8 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
     // relaxation time of theta is ~ 1/(A sqrt(theta)) (V-LE-003's A).
     const double tau = 1.0 / (dem::haff_cooling_constant(e_meas, spec.solids_fraction, spec.diameter_m) * std::sqrt(th));
     spec.theta0_m2_s2 = th;
-    spec.warmup_s = (quick ? 1.0 : (ctx.depth == Depth::Full ? 3.0 : 1.0)) * tau;
-    spec.duration_s = (quick ? 1.5 : (ctx.depth == Depth::Full ? 20.0 : 2.0)) * tau;
+    spec.warmup_s = (quick ? 2.0 : (ctx.depth == Depth::Full ? 3.0 : 1.0)) * tau;
+    spec.duration_s = (quick ? 3.0 : (ctx.depth == Depth::Full ? 20.0 : 2.0)) * tau;
     spec.samples = 200;
     std::vector<double> thetas, block_err;
     for (int k = 0; k < replicas; ++k) {
@@ -62,12 +70,16 @@ COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun 
     const double mean = std::accumulate(thetas.begin(), thetas.end(), 0.0) / n;
     double var = 0;
     for (double x : thetas) var += (x - mean) * (x - mean);
-    // replica scatter (R >= 2); one replica: its block error
-    const double se = replicas >= 2 ? std::sqrt(var / (n - 1) / n) : block_err.front();
+    const double se = std::sqrt(var / (n - 1) / n);  // replica scatter (R >= 3)
     const double ratio = mean / th;
-    r.add(check_rel("theta_DEM / theta_Lun at " + std::to_string(static_cast<int>(rate)) + " 1/s (mean of " +
-                        std::to_string(replicas) + ")",
-                    ratio, 1.0, kRelTol, 0.0, "Lun 1984 first-order Chapman-Enskog in simple shear, e = 0.97, eps = 0.1"));
+    const double tol = kTheoryAllowance + kSigmas * se / th;
+    const std::string at = std::to_string(static_cast<int>(rate)) + " 1/s";
+    r.add(check_le("tolerance at " + at + " inside its 10% cap (else inconclusive)", tol, kCap,
+                   "5% theory + 3 standard errors of the replica mean must resolve a 10% error in theta"));
+    r.add(check_rel("theta_DEM / theta_Lun at " + at + " (mean of " + std::to_string(replicas) + ")", ratio, 1.0,
+                    std::min(tol, kCap), 0.0,
+                    "5% (Lun 1984 first-order Chapman-Enskog in simple shear, e = 0.97, eps = 0.1) + 3 SE " +
+                        format_number(se / th)));
     t.add_row({rate, mean, se, th, ratio, n, se / th});
     std::string each;
     for (std::size_t k = 0; k < thetas.size(); ++k)
