@@ -80,6 +80,24 @@ TEST(Table, ParseErrorsNameTheLine) {
   EXPECT_THROW(Table::parse("# column: z | unit=m\na,b\n", "g.csv"), InvalidParameter);
 }
 
+TEST(Table, ByteOrderMarkAndCrLfAreAccepted) {
+  const std::string plain = "# column: x | unit=m | rel_tol=0.01 | abs_tol=0\nx,label\n1.5,a\n2,b\n";
+  std::string crlf;
+  for (char c : plain) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Table a = Table::parse(plain, "plain.csv");
+  for (const std::string& text : {"\xEF\xBB\xBF" + plain, crlf, "\xEF\xBB\xBF" + crlf}) {
+    const Table b = Table::parse(text, "other.csv");
+    ASSERT_EQ(b.columns.size(), 2u);
+    EXPECT_EQ(b.columns[0].name, "x");  // not "\xEF\xBB\xBFx"
+    EXPECT_EQ(b.columns[0].unit, "m");
+    EXPECT_EQ(b.columns[0].rel_tol, 0.01);
+    EXPECT_EQ(b.rows, a.rows);
+  }
+  // a mark anywhere but the start is data, not stripped
+  const Table c = Table::parse("x,y\n1,\xEF\xBB\xBF" "2\n", "mid.csv");
+  EXPECT_EQ(c.rows[0][1], "\xEF\xBB\xBF" "2");
+}
+
 TEST(AtomicFile, WritesCompleteFileAndLeavesNoTemporaries) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "cohbench_atomic_test";

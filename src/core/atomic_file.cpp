@@ -57,10 +57,16 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 }
 
 std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InvalidParameter("file " + path.string() + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidParameter("file " + path.string() + ": cannot be opened for reading");
   std::ostringstream ss;
   ss << in.rdbuf();
+  // a file that opened but could not be read through is a failure of the system, not of the
+  // input (docs/conventions.md, "Input files"): exit 3
+  if (in.bad()) throw std::runtime_error("file " + path.string() + ": read error");
   return ss.str();
 }
 

@@ -13,7 +13,8 @@ namespace cohbench {
 /// directories. Throws std::runtime_error naming the path on I/O failure.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-/// Reads a whole file; throws InvalidParameter naming the path if it cannot be read.
+/// Reads a whole file; throws InvalidParameter naming the path if it is missing, a directory or
+/// cannot be opened (bad input, exit 2), std::runtime_error if reading it fails part way (exit 3).
 std::string read_file(const std::filesystem::path& path);
 
 }  // namespace cohbench

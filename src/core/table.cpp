@@ -129,7 +129,10 @@ std::string Table::to_csv() const {
 
 Table Table::parse(const std::string& text, const std::string& origin) {
   Table t;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is dropped, as are CR line ends below:
+  // both are accepted (docs/reference-data.md).
+  const bool bom = text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string line;
   int lineno = 0;
   bool have_header = false;

@@ -179,7 +179,7 @@ Json RiserCollisions::state() const {
   return j;
 }
 
-void RiserCollisions::restore(const Json& j) {
+void RiserCollisions::restore(const JsonIn& j) {
   tracker_.restore(j.at("tracker"));
   pairs_.clear();
   for (const auto& p : j.at("pairs")) {

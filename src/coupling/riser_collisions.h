@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "dem/events.h"
 #include "dem/observe_snapshot.h"
 #include "dem/statistics.h"
@@ -78,7 +79,7 @@ class RiserCollisions {
   Json summary() const;
   /// Complete state (bit-exact) for checkpoints, and its inverse.
   Json state() const;
-  void restore(const Json& j);
+  void restore(const JsonIn& j);
 
  private:
   void add_impact(const dem::DemSystem& sys, const dem::OnsetBond& o, double t);

@@ -649,7 +649,7 @@ Json RiserDem::state() const {
   return j;
 }
 
-void RiserDem::restore(const Json& j) {
+void RiserDem::restore(const JsonIn& j) {
   auto& m = *impl_;
   gas_.restore(j.at("gas"));
   m.fpx = j.at("fpx").get<std::vector<double>>();

@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "coupling/riser_collisions.h"
@@ -171,7 +172,7 @@ class RiserDem {
   double coupling_seconds() const { return coupling_s_; }
 
   Json state() const;
-  void restore(const Json& j);
+  void restore(const JsonIn& j);
 
  private:
   void gather();    // start of a gas step: filter the gas fields, gather_particles(), the pressure gradient

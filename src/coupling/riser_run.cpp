@@ -20,6 +20,7 @@
 #include "core/table.h"
 #include "core/validate.h"
 #include "coupling/riser_dem.h"
+#include "core/json_read.h"
 #include "dem/checkpoint.h"
 
 namespace cohbench::coupling {
@@ -57,7 +58,7 @@ Json sample_json(const RiserSample& s) {
   j["gas_drag_rate"] = extended_number(s.gas_drag_rate_max_1_s);
   return j;
 }
-RiserSample sample_from_json(const Json& j) {
+RiserSample sample_from_json(const JsonIn& j) {
   RiserSample s;
   s.t_s = j.at("t").get<double>();
   s.phi = j.at("phi").get<std::vector<double>>();
@@ -202,7 +203,7 @@ std::string vtk_gas(const gas::GasSolver& g) {
 
 class RiserRun {
  public:
-  RiserRun(scene::Scene sc, const RiserDemOptions& opt, const Json* checkpoint)
+  RiserRun(scene::Scene sc, const RiserDemOptions& opt, const JsonIn* checkpoint)
       : scene_(std::move(sc)), opt_(opt), spec_(riser_dem_spec(scene_, opt.particles_override)) {
     spec_.dem.threads = opt.threads;
     const std::uint64_t seed = derive_seed(opt.seed, static_cast<std::uint64_t>(opt.replicate));
@@ -563,15 +564,16 @@ RiserDemResult run_riser_dem(const scene::Scene& s, const RiserDemOptions& opt, 
 RiserDemResult resume_riser_dem(const std::filesystem::path& dir, const RiserDemOptions& opt, ProgressSink* progress) {
   const auto path = dir / dem::kCheckpointFile;
   if (!std::filesystem::exists(path)) throw InvalidParameter("--resume " + dir.string() + ": no " + path.string());
-  const Json cp = Json::parse(read_file(path));
-  if (cp.value("format", std::string()) != kRiserCheckpointFormat)
-    throw InvalidParameter(path.string() + ": not a riser-dem checkpoint (format " + cp.value("format", std::string("?")) +
-                           ", expected " + kRiserCheckpointFormat + ")");
+  const Json doc = parse_json_file(path);
+  const JsonIn cp(doc, path.string());
+  if (!cp.is_object() || cp.value("format", std::string()) != kRiserCheckpointFormat)
+    cp.fail("not a riser-dem checkpoint (format " + (cp.contains("format") ? doc.at("format").dump() : std::string("missing")) +
+            ", expected " + kRiserCheckpointFormat + ")");
   if (cp.at("finished").get<bool>() && std::filesystem::exists(dir / "stats.json") &&
       std::filesystem::exists(dir / "summary.json")) {
     RiserDemResult r;
-    r.stats = Json::parse(read_file(dir / "stats.json"));
-    r.summary = Json::parse(read_file(dir / "summary.json"));
+    r.stats = parse_json_file(dir / "stats.json");
+    r.summary = parse_json_file(dir / "summary.json");
     r.finished = true;
     return r;
   }

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "dem/system.h"
 
 namespace cohbench::dem {
@@ -19,13 +20,16 @@ namespace cohbench::dem {
 inline constexpr const char* kCheckpointFormat = "cohbench-shear-checkpoint/1";
 inline constexpr const char* kCheckpointFile = "checkpoint.json";
 
-/// DemState as JSON (bit-exact doubles) and back. Throws InvalidParameter on a malformed object.
+/// DemState as JSON (bit-exact doubles) and back. Throws InvalidParameter naming the file and
+/// key on a malformed object (a missing key, a wrong type, arrays whose lengths differ from
+/// "id", a non-finite value, a contact index outside the particles).
 Json dem_state_to_json(const DemState& s);
-DemState dem_state_from_json(const Json& j);
+DemState dem_state_from_json(const JsonIn& j);
 
 /// Writes `checkpoint` (which must carry "format" = kCheckpointFormat) as DIR/checkpoint.json atomically.
 void write_checkpoint(const std::filesystem::path& dir, const Json& checkpoint);
-/// Reads DIR/checkpoint.json; throws InvalidParameter naming the path if absent or of another format.
+/// Reads DIR/checkpoint.json; throws InvalidParameter naming the path if absent, not valid JSON
+/// (with line and column) or of another format. Read its members through JsonIn(j, path).
 Json read_checkpoint(const std::filesystem::path& dir);
 
 }  // namespace cohbench::dem

@@ -413,7 +413,7 @@ Json EventTracker::state() const {
   return j;
 }
 
-void EventTracker::restore(const Json& j) {
+void EventTracker::restore(const JsonIn& j) {
   const std::string fmt = j.contains("format") ? j.at("format").get<std::string>() : std::string("(none)");
   if (fmt != kStateFormat)
     throw InvalidParameter("checkpoint: event-tracker state format '" + fmt + "', this build reads '" + kStateFormat +

@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "dem/observe_snapshot.h"
 
 namespace cohbench::dem {
@@ -133,7 +134,7 @@ class EventTracker {
   /// Complete state (bit-exact doubles) for checkpoints, and its inverse. Checkpoints of the
   /// earlier interrupted/quarantine tracker are refused with a message naming the format.
   Json state() const;
-  void restore(const Json& state);
+  void restore(const JsonIn& state);
 
  private:
   struct Episode {

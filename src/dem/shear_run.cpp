@@ -128,7 +128,7 @@ void take_kinematics(const DemSystem& sys, Snapshot& s) {
 
 class ShearRun {
  public:
-  ShearRun(scene::Scene sc, const ShearRunOptions& opt, std::optional<Json> checkpoint)
+  ShearRun(scene::Scene sc, const ShearRunOptions& opt, const JsonIn* checkpoint)
       : scene_(std::move(sc)), opt_(opt), plan_(make_plan(scene_, opt.threads)),
         sys_(plan_.cfg, random_particles(plan_.cfg, initial_state(scene_), derive_seed(opt.seed, opt.replicate))),
         tracker_(EventParams{plan_.settle_time_s, plan_.max_collision_s, plan_.decide_s}),
@@ -443,7 +443,7 @@ class ShearRun {
     series_.write(opt_.out_dir / "timeseries.csv");  // the series so far, also for a killed run
   }
 
-  void restore(const Json& j) {
+  void restore(const JsonIn& j) {
     resumed_ = true;
     samples_ = j.at("samples").get<std::int64_t>();
     const auto cum = j.at("cumulative").get<std::vector<std::uint64_t>>();
@@ -498,21 +498,22 @@ class ShearRun {
 ShearRunResult run_shear(const scene::Scene& scene, const ShearRunOptions& opt, ProgressSink* progress) {
   require(!opt.out_dir.empty(), "--out", "(empty)", "a run directory is required");
   require_in_range("--replicate", opt.replicate, Range::at_least(0));
-  ShearRun run(scene, opt, std::nullopt);  // the plan's checks throw before the directory exists
+  ShearRun run(scene, opt, nullptr);  // the plan's checks throw before the directory exists
   std::filesystem::create_directories(opt.out_dir);
   return run.run(progress);
 }
 
 ShearRunResult resume_shear(const std::filesystem::path& dir, const ShearRunOptions& opt, ProgressSink* progress) {
-  const Json cp = read_checkpoint(dir);
+  const Json doc = read_checkpoint(dir);
+  const JsonIn cp(doc, (dir / kCheckpointFile).string());
   // A finished run is returned as written: nothing is rerun and nothing is rewritten, so its
   // stats.json keeps the commit and run_commits of the builds that made it.
   if (cp.value("finished", false) && std::filesystem::exists(dir / "stats.json") &&
       std::filesystem::exists(dir / "summary.json")) {
     ShearRunResult r;
     r.finished = true;
-    r.stats = Json::parse(read_file(dir / "stats.json"));
-    r.summary = Json::parse(read_file(dir / "summary.json"));
+    r.stats = parse_json_file(dir / "stats.json");
+    r.summary = parse_json_file(dir / "summary.json");
     r.summary["already_finished"] = true;  // (the returned summary only; the file is untouched)
     return r;
   }
@@ -523,7 +524,7 @@ ShearRunResult resume_shear(const std::filesystem::path& dir, const ShearRunOpti
   o.out_dir = dir;
   o.seed = cp.at("seed").get<std::uint64_t>();
   o.replicate = cp.at("replicate").get<int>();
-  ShearRun run(sc, o, cp);
+  ShearRun run(sc, o, &cp);
   return run.run(progress);
 }
 

@@ -69,7 +69,7 @@ Json Daughters::state() const {
   return j;
 }
 
-void Daughters::restore(const Json& j) {
+void Daughters::restore(const JsonIn& j) {
   breakages = j.at("breakages").get<std::uint64_t>();
   singlet_only = j.at("singlet_only").get<std::uint64_t>();
   fragments_above_S = j.at("fragments_above_S").get<std::uint64_t>();
@@ -300,7 +300,7 @@ Json ShearStatistics::state() const {
   return j;
 }
 
-void ShearStatistics::restore(const Json& j) {
+void ShearStatistics::restore(const JsonIn& j) {
   const auto& ivs = j.at("intervals");
   if (ivs.size() != iv_.size())
     throw InvalidParameter("checkpoint statistics: " + std::to_string(ivs.size()) + " intervals, run has " +

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "dem/events.h"
 #include "dem/observe_snapshot.h"
 
@@ -63,7 +64,7 @@ struct Daughters {
   void add(const EpisodeRecord& e, int max_size);
   Json json() const;
   Json state() const;
-  void restore(const Json& j);
+  void restore(const JsonIn& j);
 };
 
 class ShearStatistics {
@@ -103,7 +104,7 @@ class ShearStatistics {
 
   /// Complete state (bit-exact) for checkpoints and its inverse.
   Json state() const;
-  void restore(const Json& j);
+  void restore(const JsonIn& j);
 
  private:
   struct Interval {

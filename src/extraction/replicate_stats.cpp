@@ -2,11 +2,13 @@
 #include "extraction/replicate_stats.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <utility>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/json_read.h"
 #include "core/validate.h"
 
 namespace cohbench::extraction {
@@ -109,7 +111,11 @@ ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin)
   const double sizes = count(doc, "sizes", origin, "");
   if (sizes < 1 || sizes > 64) fail(origin, "sizes", "= " + format_number(sizes) + ": must be in [1, 64]");
   r.sizes = static_cast<int>(sizes);
-  r.particles = static_cast<int>(count(doc, "particles", origin, ""));
+  const double particles = count(doc, "particles", origin, "");
+  if (particles > std::numeric_limits<int>::max())
+    fail(origin, "particles", "= " + format_number(particles) + ": must be at most " +
+                                  std::to_string(std::numeric_limits<int>::max()));
+  r.particles = static_cast<int>(particles);
   r.box_volume_m3 = number(doc, "box_volume_m3", origin, "");
   r.particle_mass_kg = number(doc, "particle_mass_kg", origin, "");
   r.particle_diameter_m = number(doc, "particle_diameter_m", origin, "");
@@ -185,13 +191,7 @@ ReplicateStats parse_replicate_stats(const Json& doc, const std::string& origin)
 
 ReplicateStats read_replicate_stats(const std::filesystem::path& path) {
   const std::filesystem::path file = std::filesystem::is_directory(path) ? path / "stats.json" : path;
-  const std::string text = read_file(file);
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InvalidParameter(file.string() + ": not valid JSON: " + e.what());
-  }
+  const Json doc = parse_json_file(file);
   return parse_replicate_stats(doc, file.string());
 }
 

@@ -497,7 +497,7 @@ Json GasSolver::state() const {
   return j;
 }
 
-void GasSolver::restore(const Json& j) {
+void GasSolver::restore(const JsonIn& j) {
   try {
     if (j.at("format").get<std::string>() != kStateFormat)
       throw InvalidParameter("GasSolver::restore: format = " + j.at("format").dump() + ", must be " + kStateFormat);

@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "core/json.h"
+#include "core/json_read.h"
 #include "gas/grid.h"
 #include "gas/pressure_poisson.h"
 
@@ -183,7 +184,7 @@ class GasSolver {
   /// Every mutable field (time, eps, rate, u, S, p', the pressure solver's warm starts); with
   /// restore() a run continues bit for bit. The grid and params must match on restore.
   Json state() const;
-  void restore(const Json& state);
+  void restore(const JsonIn& state);
 
   static constexpr double kRateMeanTol = 1e-9;  ///< round-off of a deposited, volume-conserving rate
 
