@@ -70,6 +70,27 @@ TEST(Table, CompareUsesRelativeToleranceWithAbsoluteFloor) {
   EXPECT_FALSE(compare_tables(cand, ref).passed());
 }
 
+TEST(Table, CompareRefusesAFiniteValueAgainstAnInfinityWhateverTheTolerance) {
+  // With rel_tol > 0 the allowance rel_tol * |inf| is infinite and |c - r| / allowance was
+  // inf / inf = NaN, which compared as "inside tolerance": 1 matched inf, -inf matched inf.
+  Table ref;
+  ref.add_column("v", "-", 0.1, 0.0);
+  for (const char* r : {"inf", "-inf"}) {
+    ref.rows = {{r}};
+    for (const char* c : {"1", "-1e300", "inf", "-inf", "nan"}) {
+      Table cand = ref;
+      cand.rows = {{c}};
+      const auto res = compare_tables(cand, ref);
+      const bool same = std::string(c) == r;
+      EXPECT_EQ(res.passed(), same) << c << " vs " << r;
+      ASSERT_EQ(res.worst.size(), 1u) << c << " vs " << r;  // every compared column reports its worst cell
+      if (!same) {
+        EXPECT_GT(res.worst[0].ratio, 1.0) << c << " vs " << r;
+      }
+    }
+  }
+}
+
 TEST(Table, ParseErrorsNameTheLine) {
   try {
     Table::parse("a,b\n1,2\n3\n", "f.csv");
@@ -78,6 +99,14 @@ TEST(Table, ParseErrorsNameTheLine) {
     EXPECT_NE(std::string(e.what()).find("f.csv:3"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Table::parse("# column: z | unit=m\na,b\n", "g.csv"), InvalidParameter);
+  // '|' separates a "# column:" line's attributes: a header name holding one could not be
+  // declared, and the table would not read back (found by fuzz_table)
+  try {
+    Table::parse("# note: x\na|b,c\n1,2\n", "h.csv");
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("h.csv:2: column name 'a|b'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Table, ByteOrderMarkAndCrLfAreAccepted) {

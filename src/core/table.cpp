@@ -179,6 +179,9 @@ Table Table::parse(const std::string& text, const std::string& origin) {
     if (!have_header) {
       have_header = true;
       for (const auto& name : cells) {
+        // '|' separates the attributes of a "# column:" line, so a name holding one could not be
+        // declared (nor written back readably)
+        if (name.find('|') != std::string::npos) fail("column name '" + name + "': must not contain '|'");
         TableColumn c{name, "", 0.0, 0.0};
         for (const auto& d : declared)
           if (d.name == name) c = d;
@@ -242,6 +245,11 @@ CompareResult compare_tables(const Table& cand, const Table& ref) {
         } else if (cv == rv) {  // covers equal infinities
           e.abs_err = 0;
           e.ratio = 0;
+        } else if (std::isinf(cv) || std::isinf(rv)) {
+          // an infinity against anything else is out of every tolerance (rel_tol * |inf| would
+          // otherwise allow it: inf / inf = NaN compared as inside)
+          e.abs_err = HUGE_VAL;
+          e.ratio = HUGE_VAL;
         } else {
           e.abs_err = std::fabs(cv - rv);
           e.ratio = e.allowed > 0 ? e.abs_err / e.allowed : HUGE_VAL;
