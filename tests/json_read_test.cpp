@@ -37,6 +37,10 @@ TEST(JsonRead, TruncatedDocumentNamesFileLineAndColumn) {
   EXPECT_TRUE(has(bad, "x.json: not valid JSON at line 1, column 9")) << bad;
   EXPECT_FALSE(has(bad, "truncated")) << bad;
   EXPECT_TRUE(has(message([] { parse_json_text("  \n", "e.json"); }), "e.json: empty"));
+  // valid syntax, but a number no double holds (nlohmann throws out_of_range, not parse_error;
+  // found by fuzz_checkpoint)
+  EXPECT_EQ(message([] { parse_json_text("{\"x\": 1e400}", "big.json"); }),
+            "big.json: not valid JSON: number overflow parsing '1e400'");
 }
 
 TEST(JsonRead, MissingKeyNamesThePointer) {

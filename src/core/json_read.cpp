@@ -55,6 +55,12 @@ Json parse_json_text(const std::string& text, const std::string& origin) {
     throw InvalidParameter(origin + ": not valid JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
                            " (byte " + std::to_string(byte) + " of " + std::to_string(text.size()) + ")" +
                            (truncated ? ", the file ends early (truncated?)" : "") + ": " + reason);
+  } catch (const Json::exception& e) {
+    // syntactically valid but not representable, e.g. "number overflow parsing '1e400'"
+    std::string reason = e.what();
+    const auto close = reason.find("] ");
+    if (reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) reason = reason.substr(close + 2);
+    throw InvalidParameter(origin + ": not valid JSON: " + reason);
   }
 }
 

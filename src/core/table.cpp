@@ -143,9 +143,12 @@ Table Table::parse(const std::string& text, const std::string& origin) {
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    if (line[0] == '#') {
-      const std::string body = trim(line.substr(1));
+    const std::string stripped = trim(line);
+    if (stripped.empty()) continue;
+    // a line whose first non-blank character is '#' is a header line, indented or not (an
+    // indented one read as column names would be written back as a comment)
+    if (stripped[0] == '#') {
+      const std::string body = trim(stripped.substr(1));
       const auto colon = body.find(':');
       if (colon == std::string::npos) continue;  // free comment
       const std::string key = trim(body.substr(0, colon));
