@@ -85,13 +85,42 @@ add_custom_target(cohbench_commit
 
 # ---- fuzz-only build (clang + libFuzzer) ----------------------------------
 if(COHBENCH_FUZZ)
-  file(GLOB FUZZ_LIB_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/scene/*.cpp)
-  add_executable(fuzz_scene fuzz/fuzz_scene.cpp ${FUZZ_LIB_SOURCES} ${COHBENCH_COMMIT_SOURCE})
-  add_dependencies(fuzz_scene cohbench_commit)
-  target_include_directories(fuzz_scene PRIVATE src)
-  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_scene PRIVATE nlohmann_json::nlohmann_json toml11::toml11)
+  # One libFuzzer target per reader a user's file goes through (docs/developing.md, "Fuzzing"):
+  #   fuzz_scene       scene TOML and --set KEY=VALUE (src/scene)
+  #   fuzz_table       CSV tables and the continuum-inputs table (core/table, continuum/inputs_table)
+  #   fuzz_compare     `compare`: two tables through compare_tables (core/table)
+  #   fuzz_checkpoint  JSON reading layer, checkpoint engine state, stats.json (core/json_read,
+  #                    dem/checkpoint, extraction/replicate_stats)
+  # Seed corpora: fuzz/corpus/<name without fuzz_>/.
+  set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+  add_library(fuzz_core STATIC ${FUZZ_CORE_SOURCES} ${COHBENCH_COMMIT_SOURCE})
+  add_dependencies(fuzz_core cohbench_commit)
+  target_include_directories(fuzz_core PUBLIC src)
+  target_compile_options(fuzz_core PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  target_link_libraries(fuzz_core PUBLIC nlohmann_json::nlohmann_json)
+  file(GLOB FUZZ_SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
+  set(FUZZ_TARGETS scene table compare checkpoint)
+  set(FUZZ_EXTRA_scene ${FUZZ_SCENE_SOURCES})
+  set(FUZZ_EXTRA_table src/continuum/inputs_table.cpp)
+  set(FUZZ_EXTRA_compare "")
+  set(FUZZ_EXTRA_checkpoint src/dem/checkpoint.cpp src/extraction/replicate_stats.cpp)
+  enable_testing()
+  foreach(t IN LISTS FUZZ_TARGETS)
+    add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp ${FUZZ_EXTRA_${t}})
+    target_compile_options(fuzz_${t} PRIVATE ${FUZZ_FLAGS})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_${t} PRIVATE fuzz_core toml11::toml11 Eigen3::Eigen)
+    # The long run: 1e6 inputs per target from the committed seeds (label fuzz-long, also long,
+    # so a plain ctest leaves it out). New inputs go to build/fuzz/corpus/<t>, crashes to
+    # build/fuzz/crash-<t>-*; any sanitizer report or failed property fails the test.
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/corpus/${t})
+    add_test(NAME fuzz_long_${t}
+             COMMAND fuzz_${t} -runs=1000000 -seed=1 -print_final_stats=1 -close_fd_mask=3
+                     -artifact_prefix=${CMAKE_BINARY_DIR}/crash-${t}-
+                     ${CMAKE_BINARY_DIR}/corpus/${t} ${CMAKE_SOURCE_DIR}/fuzz/corpus/${t})
+    set_tests_properties(fuzz_long_${t} PROPERTIES LABELS "fuzz-long;long" TIMEOUT 7200)
+  endforeach()
   return()
 endif()
 

@@ -5,7 +5,7 @@
 //   * no crash, no sanitizer report, no exception other than InvalidParameter;
 //   * every rejection carries a non-empty message;
 //   * an accepted scene round-trips: to_toml() reloads to identical values.
-// Build: cmake --preset fuzz && cmake --build build/fuzz; run: build/fuzz/fuzz_scene -max_total_time=60 fuzz/corpus
+// Build: cmake --preset fuzz && cmake --build build/fuzz; run: build/fuzz/fuzz_scene -max_total_time=60 fuzz/corpus/scene
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
