@@ -57,11 +57,15 @@ Json parse_json_text(const std::string& text, const std::string& origin) {
                            (truncated ? ", the file ends early (truncated?)" : "") + ": " + reason);
   } catch (const Json::exception& e) {
     // syntactically valid but not representable, e.g. "number overflow parsing '1e400'"
-    std::string reason = e.what();
-    const auto close = reason.find("] ");
-    if (reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) reason = reason.substr(close + 2);
-    throw InvalidParameter(origin + ": not valid JSON: " + reason);
+    throw InvalidParameter(origin + ": not valid JSON: " + json_reason(e));
   }
+}
+
+std::string json_reason(const Json::exception& e) {
+  std::string reason = e.what();
+  const auto close = reason.find("] ");
+  if (reason.rfind("[json.exception", 0) == 0 && close != std::string::npos) reason = reason.substr(close + 2);
+  return reason;
 }
 
 Json parse_json_file(const std::filesystem::path& path) { return parse_json_text(read_file(path), path.string()); }

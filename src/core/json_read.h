@@ -33,6 +33,8 @@ namespace cohbench {
 Json parse_json_text(const std::string& text, const std::string& origin);
 /// read_file(path) + parse_json_text(text, path).
 Json parse_json_file(const std::filesystem::path& path);
+/// nlohmann's message without its "[json.exception.type_error.302] " prefix.
+std::string json_reason(const Json::exception& e);
 
 class JsonIn {
  public:
@@ -165,7 +167,7 @@ T JsonIn::get() const {
     try {
       return j_->get<T>();
     } catch (const Json::exception& e) {
-      fail(e.what());
+      fail(json_reason(e));
     }
   }
 }
