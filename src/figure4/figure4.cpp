@@ -22,6 +22,7 @@
 #include "core/atomic_file.h"
 #include "core/constants.h"
 #include "core/error.h"
+#include "core/json_read.h"
 #include "core/validate.h"
 #include "coupling/riser_dem.h"
 #include "dem/checkpoint.h"
@@ -63,8 +64,9 @@ scene::Scene run_scene(const scene::Scene& depth, double eps) {
 void check_existing(const scene::Scene& sc, const Options& opt, int k, const std::filesystem::path& dir) {
   const auto path = dir / dem::kCheckpointFile;
   if (!std::filesystem::exists(path)) return;
-  const Json cp = Json::parse(read_file(path));
-  if (cp.value("format", std::string()) != coupling::kRiserCheckpointFormat)
+  const Json doc = parse_json_file(path);
+  const JsonIn cp(doc, path.string());
+  if (!cp.is_object() || cp.value("format", std::string()) != coupling::kRiserCheckpointFormat)
     throw InvalidParameter("figure4: " + path.string() + " is not a riser-dem checkpoint; move it away or use another --out");
   scene::Scene saved = scene::Scene::embedded(cp.at("scene_name").get<std::string>());
   saved.apply_toml(cp.at("scene_toml").get<std::string>(), path.string());
@@ -224,7 +226,7 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
   std::vector<double> jt, jt_se, js, js_se, above, above_se;
   double disp = 0, axial = 0, thg = 0, thl = 0;
   for (const auto& dir : dirs) {
-    const Json s = Json::parse(read_file(dir / "summary.json"));
+    const Json s = parse_json_file(dir / "summary.json");
     d.particles = s.at("particles").get<int>();
     // the summary's block means: min(blocks, samples) of them (coupling/riser_run.cpp block_mean)
     blocks = std::min(blocks, s.at("averaging_samples").get<int>());
@@ -257,7 +259,7 @@ DemPoint dem_point(double eps, const std::vector<std::filesystem::path>& dirs, i
     d.run_dirs.push_back(dir.string());
     add_collisions(d.collisions, s, dir == dirs.front(), sizes);
     // bookkeeping over the window's samples (the checkpoint holds every sample)
-    const Json cp = Json::parse(read_file(dir / dem::kCheckpointFile));
+    const Json cp = parse_json_file(dir / dem::kCheckpointFile);
     for (const auto& c : cp.at("run_commits"))
       if (std::find(d.run_commits.begin(), d.run_commits.end(), c.get<std::string>()) == d.run_commits.end())
         d.run_commits.push_back(c.get<std::string>());
