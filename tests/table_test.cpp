@@ -70,6 +70,27 @@ TEST(Table, CompareUsesRelativeToleranceWithAbsoluteFloor) {
   EXPECT_FALSE(compare_tables(cand, ref).passed());
 }
 
+TEST(Table, CompareRefusesAFiniteValueAgainstAnInfinityWhateverTheTolerance) {
+  // With rel_tol > 0 the allowance rel_tol * |inf| is infinite and |c - r| / allowance was
+  // inf / inf = NaN, which compared as "inside tolerance": 1 matched inf, -inf matched inf.
+  Table ref;
+  ref.add_column("v", "-", 0.1, 0.0);
+  for (const char* r : {"inf", "-inf"}) {
+    ref.rows = {{r}};
+    for (const char* c : {"1", "-1e300", "inf", "-inf", "nan"}) {
+      Table cand = ref;
+      cand.rows = {{c}};
+      const auto res = compare_tables(cand, ref);
+      const bool same = std::string(c) == r;
+      EXPECT_EQ(res.passed(), same) << c << " vs " << r;
+      ASSERT_EQ(res.worst.size(), 1u) << c << " vs " << r;  // every compared column reports its worst cell
+      if (!same) {
+        EXPECT_GT(res.worst[0].ratio, 1.0) << c << " vs " << r;
+      }
+    }
+  }
+}
+
 TEST(Table, ParseErrorsNameTheLine) {
   try {
     Table::parse("a,b\n1,2\n3\n", "f.csv");
@@ -78,6 +99,32 @@ TEST(Table, ParseErrorsNameTheLine) {
     EXPECT_NE(std::string(e.what()).find("f.csv:3"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Table::parse("# column: z | unit=m\na,b\n", "g.csv"), InvalidParameter);
+  // '|' separates a "# column:" line's attributes: a header name holding one could not be
+  // declared, and the table would not read back (found by fuzz_table)
+  try {
+    Table::parse("# note: x\na|b,c\n1,2\n", "h.csv");
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("h.csv:2: column name 'a|b'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Table, ByteOrderMarkAndCrLfAreAccepted) {
+  const std::string plain = "# column: x | unit=m | rel_tol=0.01 | abs_tol=0\nx,label\n1.5,a\n2,b\n";
+  std::string crlf;
+  for (char c : plain) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const Table a = Table::parse(plain, "plain.csv");
+  for (const std::string& text : {"\xEF\xBB\xBF" + plain, crlf, "\xEF\xBB\xBF" + crlf}) {
+    const Table b = Table::parse(text, "other.csv");
+    ASSERT_EQ(b.columns.size(), 2u);
+    EXPECT_EQ(b.columns[0].name, "x");  // not "\xEF\xBB\xBFx"
+    EXPECT_EQ(b.columns[0].unit, "m");
+    EXPECT_EQ(b.columns[0].rel_tol, 0.01);
+    EXPECT_EQ(b.rows, a.rows);
+  }
+  // a mark anywhere but the start is data, not stripped
+  const Table c = Table::parse("x,y\n1,\xEF\xBB\xBF" "2\n", "mid.csv");
+  EXPECT_EQ(c.rows[0][1], "\xEF\xBB\xBF" "2");
 }
 
 TEST(AtomicFile, WritesCompleteFileAndLeavesNoTemporaries) {

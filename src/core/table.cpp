@@ -129,7 +129,10 @@ std::string Table::to_csv() const {
 
 Table Table::parse(const std::string& text, const std::string& origin) {
   Table t;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheets write one) is dropped, as are CR line ends below:
+  // both are accepted (docs/reference-data.md).
+  const bool bom = text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string line;
   int lineno = 0;
   bool have_header = false;
@@ -140,9 +143,12 @@ Table Table::parse(const std::string& text, const std::string& origin) {
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (trim(line).empty()) continue;
-    if (line[0] == '#') {
-      const std::string body = trim(line.substr(1));
+    const std::string stripped = trim(line);
+    if (stripped.empty()) continue;
+    // a line whose first non-blank character is '#' is a header line, indented or not (an
+    // indented one read as column names would be written back as a comment)
+    if (stripped[0] == '#') {
+      const std::string body = trim(stripped.substr(1));
       const auto colon = body.find(':');
       if (colon == std::string::npos) continue;  // free comment
       const std::string key = trim(body.substr(0, colon));
@@ -176,6 +182,9 @@ Table Table::parse(const std::string& text, const std::string& origin) {
     if (!have_header) {
       have_header = true;
       for (const auto& name : cells) {
+        // '|' separates the attributes of a "# column:" line, so a name holding one could not be
+        // declared (nor written back readably)
+        if (name.find('|') != std::string::npos) fail("column name '" + name + "': must not contain '|'");
         TableColumn c{name, "", 0.0, 0.0};
         for (const auto& d : declared)
           if (d.name == name) c = d;
@@ -239,6 +248,11 @@ CompareResult compare_tables(const Table& cand, const Table& ref) {
         } else if (cv == rv) {  // covers equal infinities
           e.abs_err = 0;
           e.ratio = 0;
+        } else if (std::isinf(cv) || std::isinf(rv)) {
+          // an infinity against anything else is out of every tolerance (rel_tol * |inf| would
+          // otherwise allow it: inf / inf = NaN compared as inside)
+          e.abs_err = HUGE_VAL;
+          e.ratio = HUGE_VAL;
         } else {
           e.abs_err = std::fabs(cv - rv);
           e.ratio = e.allowed > 0 ? e.abs_err / e.allowed : HUGE_VAL;
