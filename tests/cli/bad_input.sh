@@ -3,13 +3,28 @@
 # written into --out. One check per bad value.
 . "$(dirname "$0")/lib.sh"
 NONE="$TMP/not-created"   # given as --out DIR to refused runs: must never appear
-# bad DESCRIPTION TEXT -- command... : exit 2, stderr holds TEXT (fixed string), $NONE not created
+# Every refused call runs in an empty working directory that must stay empty, so that a command
+# without an --out option (eval, compare) is also checked to write nothing.
+case $CLI in /*) ;; *) CLI=$PWD/$CLI ;; esac
+case $SRC in /*) ;; *) SRC=$PWD/$SRC ;; esac
+CWD="$TMP/cwd"
+mkdir -p "$CWD"
+# bad DESCRIPTION TEXT -- command... : exit 2, stderr holds TEXT (fixed string), nothing on stdout,
+# $NONE not created, the working directory still empty
 bad() {
   local what=$1 text=$2
   shift 2
+  pushd "$CWD" >/dev/null || exit 1
   expect_rc 2 "$what" "$@"
+  popd >/dev/null || exit 1
   expect_fgrep "$TMP/err" "$text" "$what: message"
   expect_absent "$NONE" "$what: no output directory"
+  checks=$((checks + 1))
+  if [ -s "$TMP/out" ]; then echo "FAIL: $what: printed a result"; head -3 "$TMP/out" | sed 's/^/  /'; fails=$((fails + 1)); fi
+  checks=$((checks + 1))
+  if [ -n "$(ls -A "$CWD")" ]; then
+    echo "FAIL: $what: wrote into the working directory: $(ls -A "$CWD")"; fails=$((fails + 1)); rm -rf "${CWD:?}"/* "$CWD"/.[!.]*
+  fi
 }
 # shear: every case also passes --quick, so that a regression costs seconds, not hours.
 shear_q() { "$CLI" shear --quick --out "$NONE" "$@"; }
@@ -46,12 +61,12 @@ bad "shear --resume with --oscillations" "do not give --oscillations" -- "$CLI" 
 bad "shear --resume with --seed" "do not give --seed" -- "$CLI" shear --resume "$NONE" --seed 3
 bad "shear --resume empty" "--resume = (empty)" -- "$CLI" shear --resume ""
 # collide
-bad "collide --v 0" "--v = 0: must be in (0, inf) m/s" -- "$CLI" collide --v 0
-bad "collide --v nan" "--v = nan: must be in (0, inf) m/s" -- "$CLI" collide --v nan
-bad "collide --v abc" "'--v'" -- "$CLI" collide --v abc
-bad "collide --steps-per-tc 3" "--steps-per-tc = 3: must be in [4, inf)" -- "$CLI" collide --steps-per-tc 3
-bad "collide --rel-tol 0" "--rel-tol = 0: must be in [1e-14, 0.01]" -- "$CLI" collide --rel-tol 0
-bad "collide --vcrit-tol 0.5" "--vcrit-tol = 0.5: must be in [1e-12, 0.1]" -- "$CLI" collide --find-vcrit --vcrit-tol 0.5
+bad "collide --v 0" "--v = 0: must be in (0, inf) m/s" -- "$CLI" collide --v 0 --out "$NONE"
+bad "collide --v nan" "--v = nan: must be in (0, inf) m/s" -- "$CLI" collide --v nan --out "$NONE"
+bad "collide --v abc" "'--v'" -- "$CLI" collide --v abc --out "$NONE"
+bad "collide --steps-per-tc 3" "--steps-per-tc = 3: must be in [4, inf)" -- "$CLI" collide --steps-per-tc 3 --out "$NONE"
+bad "collide --rel-tol 0" "--rel-tol = 0: must be in [1e-14, 0.01]" -- "$CLI" collide --rel-tol 0 --out "$NONE"
+bad "collide --vcrit-tol 0.5" "--vcrit-tol = 0.5: must be in [1e-12, 0.1]" -- "$CLI" collide --find-vcrit --vcrit-tol 0.5 --out "$NONE"
 bad "collide --points 1" "--points = 1: must be in [2, 10000]" -- "$CLI" collide --sweep --points 1 --out "$NONE"
 # extract
 bad "extract --seed -1" "--seed = -1: must be an integer" -- "$CLI" extract "$TMP" --out "$NONE" --seed -1
@@ -103,5 +118,5 @@ bad "eval ia --T nan" "--T = nan: must be in (0, inf) J" -- "$CLI" eval ia --d 6
 bad "eval ia --e-int 2" "--e-int = 2: must be in [0, 1]" -- "$CLI" eval ia --d 64e-6 --rho 2500 --eps 0.005 --T 1e-14 --e-int 2
 # the common options: an empty --out or --scene is refused, not read as "not given"
 bad "riser-continuum --out empty" "--out = (empty): must name a directory" -- "$CLI" riser-continuum --inputs "$IN" --eps-s 0.01 --out ""
-bad "collide --scene empty" "--scene = (empty): must name a TOML file" -- "$CLI" collide --scene ""
+bad "collide --scene empty" "--scene = (empty): must name a TOML file" -- "$CLI" collide --scene "" --out "$NONE"
 finish

@@ -49,11 +49,14 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || { echo "expected exit 2, got $rc"; exit 1; }
-grep -q "nothing_here" "$TMP/err.txt"
+grep -q -F "RUN_DIR '$TMP/nothing_here': no such file or folder" "$TMP/err.txt" || { echo "message does not name the folder:"; cat "$TMP/err.txt"; exit 1; }
+[ ! -e "$TMP/x" ] || { echo "a refused extract wrote $TMP/x"; exit 1; }
 # the same replicate twice -> exit 2
 set +e
 "$CLI" extract "$TMP/runs/r0" "$TMP/runs/r0" --out "$TMP/x" 2> "$TMP/err2.txt"
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || { echo "expected exit 2 for a duplicated replicate, got $rc"; exit 1; }
+grep -q -F "given twice: the same replicate would be counted twice" "$TMP/err2.txt" || { echo "duplicate message wrong:"; cat "$TMP/err2.txt"; exit 1; }
+[ ! -e "$TMP/x" ] || { echo "a refused extract (duplicate replicate) wrote $TMP/x"; exit 1; }
 echo "extract CLI contract: OK"

@@ -6,7 +6,7 @@
 TINY="--set riser.width=0.001024 --set riser.height=0.002048 --set riser.duration=0.01 --set riser.averaging_start=0.005 --set riser.output_interval=5e-4 --set riser.checkpoint_interval=0.005"
 expect_rc 0 "help" -- "$CLI" figure4 --help
 for o in --out --quick --full --inputs --json --replicates --jobs --eps-s --input-samples --no-plots --collisions; do
-  expect_grep "$TMP/out" -- "$o" "help names $o"
+  expect_option "$TMP/out" "$o" "help names $o"
 done
 # shellcheck disable=SC2086
 expect_rc 0 "tiny run" -- "$CLI" figure4 --quick --out "$TMP/a" --eps-s 0.0075 0.02 --jobs 2 $TINY --input-samples 20 --json

@@ -31,4 +31,19 @@ expect_rc 0 "eval --list" -- "$CLI" eval --list
 expect_rc 2 "eval unknown model exits 2" -- "$CLI" eval nosuchmodel
 expect_rc 0 "verify --list --json" -- "$CLI" verify --list --json
 expect_json_keys "$TMP/out" cases
+# every registered case declares where its reference comes from
+checks=$((checks + 1))
+if ! python3 - "$TMP/out" <<'PY'
+import json, sys
+cases = json.load(open(sys.argv[1]))["cases"]
+allowed = {"analytic", "manufactured", "independent", "peer", "self-consistency"}
+bad = [(c["id"], c.get("class")) for c in cases if c.get("class") not in allowed]
+if not cases or bad:
+    print("cases without a class:", bad or "no cases"); sys.exit(1)
+PY
+then echo "FAIL: verify --list --json: a case without a class"; fails=$((fails + 1)); fi
+expect_rc 0 "verify --list" -- "$CLI" verify --list
+expect_grep "$TMP/out" "^V-CON-001  *analytic  *undamped Hertz" "verify --list shows the class column"
+checks=$((checks + 1))
+if grep -q "unclassified" "$TMP/out"; then echo "FAIL: verify --list: unclassified cases"; fails=$((fails + 1)); fi
 finish

@@ -6,8 +6,13 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fails=0
 checks=0
+# A helper called with the wrong arguments is a broken test, not a passing one: it says so and fails.
+misuse() {
+  echo "FAIL: test script misuse: $*"; fails=$((fails + 1)); checks=$((checks + 1))
+}
 # expect_rc RC DESCRIPTION -- command...   (stdout -> $TMP/out, stderr -> $TMP/err)
 expect_rc() {
+  if [ $# -lt 4 ] || [ "$3" != "--" ]; then misuse "expect_rc RC DESCRIPTION -- command... (got: $*)"; return 1; fi
   local want=$1 what=$2
   shift 3
   checks=$((checks + 1))
@@ -21,6 +26,7 @@ expect_rc() {
 }
 # expect_grep FILE PATTERN DESCRIPTION
 expect_grep() {
+  if [ $# -ne 3 ] || [ "$2" = "--" ]; then misuse "expect_grep FILE PATTERN DESCRIPTION (got: $*)"; return; fi
   checks=$((checks + 1))
   if ! grep -q -- "$2" "$1"; then
     echo "FAIL: $3: '$2' not found in $(basename "$1")"; head -5 "$1" | sed 's/^/  /'; fails=$((fails + 1))
@@ -28,13 +34,24 @@ expect_grep() {
 }
 # expect_fgrep FILE TEXT DESCRIPTION : like expect_grep, TEXT a fixed string (brackets, dots literal)
 expect_fgrep() {
+  if [ $# -ne 3 ] || [ "$2" = "--" ]; then misuse "expect_fgrep FILE TEXT DESCRIPTION (got: $*)"; return; fi
   checks=$((checks + 1))
   if ! grep -q -F -- "$2" "$1"; then
     echo "FAIL: $3: '$2' not found in $(basename "$1")"; head -5 "$1" | sed 's/^/  /'; fails=$((fails + 1))
   fi
 }
+# expect_option FILE OPTION DESCRIPTION : FILE (a --help text) names OPTION as a whole word:
+# --out does not match --out-dir or --output, --json does not match --jsonl.
+expect_option() {
+  if [ $# -ne 3 ] || [ "${2#--}" = "$2" ]; then misuse "expect_option FILE --OPTION DESCRIPTION (got: $*)"; return; fi
+  checks=$((checks + 1))
+  if ! grep -q -E -- "(^|[^-[:alnum:]_])$2([^-[:alnum:]_]|\$)" "$1"; then
+    echo "FAIL: $3: option $2 not named in $(basename "$1")"; fails=$((fails + 1))
+  fi
+}
 # expect_absent PATH DESCRIPTION : PATH does not exist (a refused run wrote nothing)
 expect_absent() {
+  if [ $# -ne 2 ] || [ -z "$1" ]; then misuse "expect_absent PATH DESCRIPTION (got: $*)"; return; fi
   checks=$((checks + 1))
   if [ -e "$1" ]; then echo "FAIL: $2: $1 exists"; fails=$((fails + 1)); rm -rf "$1"; fi
 }

@@ -22,12 +22,20 @@ j=$("$CLI" collide --v 0.0001 --json) || { echo "collide slow failed"; fail=1; }
 echo "$j" | grep -q '"stuck": true' || { echo "slow impact not stuck"; fail=1; }
 j=$("$CLI" collide --find-vcrit --vcrit-tol 1e-3 --json) || { echo "find-vcrit failed"; fail=1; }
 has_keys "$j" critical_velocity_m_s
-"$CLI" eval capillary --D 1e-10 --set cohesion.relative_humidity=0.995 >/dev/null 2>&1
-[ $? -eq 2 ] || { echo "RH out of range did not exit 2"; fail=1; }
-msg=$("$CLI" eval capillary --D 1e-10 --set cohesion.relative_humidity=0.995 2>&1)
-echo "$msg" | grep -q "relative_humidity" || { echo "error does not name the key"; fail=1; }
-"$CLI" collide --integrator rk4 >/dev/null 2>&1
-[ $? -eq 2 ] || { echo "bad integrator did not exit 2"; fail=1; }
-"$CLI" collide --v -1 >/dev/null 2>&1
-[ $? -eq 2 ] || { echo "negative speed did not exit 2"; fail=1; }
+# refused DESCRIPTION TEXT OUTDIR command... : exit 2, stderr holds TEXT (a fixed string naming the
+# key or option, its value and range), nothing on stdout, and OUTDIR ("-" for a command without
+# --out) not created.
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+refused() {
+  what=$1; text=$2; dir=$3; shift 3
+  "$@" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
+  [ $rc -eq 2 ] || { echo "$what did not exit 2 (got $rc)"; fail=1; }
+  grep -q -F -- "$text" "$tmp/stderr" || { echo "$what: message lacks '$text':"; cat "$tmp/stderr"; fail=1; }
+  [ ! -s "$tmp/stdout" ] || { echo "$what: printed a result"; fail=1; }
+  if [ "$dir" != "-" ] && [ -e "$dir" ]; then echo "$what: wrote $dir"; fail=1; rm -rf "$dir"; fi
+}
+refused "RH out of range" "cohesion.relative_humidity = 0.995 (from --set): must be in [1e-06, 0.99]" - \
+  "$CLI" eval capillary --D 1e-10 --set cohesion.relative_humidity=0.995
+refused "bad integrator" "--integrator = rk4" "$tmp/none" "$CLI" collide --integrator rk4 --out "$tmp/none"
+refused "negative speed" "--v = -1: must be in (0, inf) m/s" "$tmp/none" "$CLI" collide --v -1 --out "$tmp/none"
 exit $fail

@@ -38,10 +38,21 @@ assert c['same_root'] is True and c['max_rel_diff_phi'] <= 2 * c['predicted_rel_
 err=$("$cli" riser-continuum --inputs "$inputs" --eps-s 0.0125 --solver newton 2>&1 >/dev/null); rc=$?
 [ $rc -eq 2 ] || { echo "--solver newton must exit 2 (got $rc)"; fail=1; }
 echo "$err" | grep -q -- "--solver = 'newton'" || { echo "bad --solver message does not name the option: $err"; fail=1; }
-"$cli" riser-continuum --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "missing --inputs must exit 2"; fail=1; }
-"$cli" riser-continuum --inputs "$inputs" --eps-s 0.9 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "eps 0.9 must exit 2"; fail=1; }
-"$cli" riser-continuum --inputs "$inputs" --eps-s 0.01 --sweep >/dev/null 2>&1; [ $? -eq 2 ] || { echo "both modes must exit 2"; fail=1; }
-"$cli" riser-continuum --inputs /nonexistent.csv --eps-s 0.01 >/dev/null 2>&1; [ $? -eq 2 ] || { echo "bad file must exit 2"; fail=1; }
+# refused DESCRIPTION TEXT ARGS... : riser-continuum ARGS --out DIR exits 2, its stderr holds TEXT
+# (a fixed string naming the option or file), and DIR is not created.
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+refused() {
+  local what=$1 text=$2; shift 2
+  local err rc
+  err=$("$cli" riser-continuum "$@" --out "$tmp/none" 2>&1 >/dev/null); rc=$?
+  [ $rc -eq 2 ] || { echo "$what must exit 2 (got $rc): $err"; fail=1; }
+  printf '%s' "$err" | grep -q -F -- "$text" || { echo "$what: message lacks '$text': $err"; fail=1; }
+  [ ! -e "$tmp/none" ] || { echo "$what: wrote $tmp/none"; fail=1; rm -rf "$tmp/none"; }
+}
+refused "missing --inputs" "riser-continuum needs --inputs TABLE" --eps-s 0.01
+refused "eps 0.9" "--eps-s = 0.9: must be in (0, 0.64)" --inputs "$inputs" --eps-s 0.9
+refused "both modes" "riser-continuum needs exactly one of --eps-s X or --sweep" --inputs "$inputs" --eps-s 0.01 --sweep
+refused "bad file" "/nonexistent.csv" --inputs /nonexistent.csv --eps-s 0.01
 # The shipped full-ensemble table (censored cells, infinite bounds) carries its ensemble provenance
 # and drives the riser to a conserving steady state.
 full="$src/reference-data/full-ensemble-continuum-inputs.csv"

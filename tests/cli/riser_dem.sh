@@ -4,7 +4,7 @@
 TINY="--set riser.width=0.001024 --set riser.height=0.002048 --set riser.output_interval=2e-4 --set riser.checkpoint_interval=1e-3"
 expect_rc 0 "help" -- "$CLI" riser-dem --help
 for o in --eps-s --out --duration --particles --replicate --seed --cohesion --threads --quick --json --resume --snapshots; do
-  expect_grep "$TMP/out" -- "$o" "help names $o"
+  expect_option "$TMP/out" "$o" "help names $o"
 done
 # every key of issue 13's --json list
 # shellcheck disable=SC2086
@@ -64,7 +64,7 @@ bad "--snapshots 0" "--snapshots = 0: must be in (0, inf)" -- "$CLI" riser-dem -
 bad "--cohesion maybe" "--cohesion = maybe: must be on or off" -- "$CLI" riser-dem --eps-s 0.01 --cohesion maybe --out "$TMP/none"
 bad "no --eps-s" "riser-dem needs --eps-s X" -- "$CLI" riser-dem --out "$TMP/none"
 bad "no --out" "riser-dem needs --out DIR" -- "$CLI" riser-dem --eps-s 0.01
-bad "--resume of nothing" "no " -- "$CLI" riser-dem --resume "$TMP/none"
+bad "--resume of nothing" "--resume $TMP/none: no $TMP/none/checkpoint.json" -- "$CLI" riser-dem --resume "$TMP/none"
 bad "--resume with --eps-s" "do not give --eps-s" -- "$CLI" riser-dem --resume "$TMP/a" --eps-s 0.02
 # stopped after the checkpoint at 2 ms, resumed: identical to the uninterrupted run
 # shellcheck disable=SC2086

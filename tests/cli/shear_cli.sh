@@ -4,10 +4,16 @@
 expect_rc 0 "shear --help" -- "$CLI" shear --help
 expect_grep "$TMP/out" "--resume" "help names --resume"
 expect_rc 2 "shear without --out exits 2" -- "$CLI" shear --quick
+expect_fgrep "$TMP/err" "shear needs --out DIR" "message names --out"
 expect_rc 2 "--rate without --duration exits 2" -- "$CLI" shear --quick --out "$TMP/x" --rate 75
+expect_fgrep "$TMP/err" "--rate and --duration go together" "message names --rate and --duration"
+expect_absent "$TMP/x" "--rate without --duration writes nothing"
 expect_rc 2 "--cohesion maybe exits 2" -- "$CLI" shear --quick --out "$TMP/x" --cohesion maybe
-expect_grep "$TMP/err" "cohesion" "message names --cohesion"
+expect_fgrep "$TMP/err" "--cohesion = maybe: must be on or off" "message names --cohesion, its value and the choices"
+expect_absent "$TMP/x" "--cohesion maybe writes nothing"
 expect_rc 2 "--resume of an empty dir exits 2" -- "$CLI" shear --resume "$TMP/nothing"
+expect_fgrep "$TMP/err" "--resume $TMP/nothing: no checkpoint.json there" "message names --resume and the missing checkpoint"
+expect_absent "$TMP/nothing" "--resume of nothing creates nothing"
 # A full quick run.
 expect_rc 0 "shear --quick --json" -- "$CLI" shear --quick --out "$TMP/a" --seed 7 --json
 cp "$TMP/out" "$TMP/a.summary"
