@@ -149,7 +149,30 @@ TEST(KineticDragBso, ContinuousInReAtTransitions) {
 }
 
 TEST(KineticDragBso, TransitionReynoldsRealOverRiserAndDenseRange) {
-  for (double phi = 0.0101; phi < 0.64; phi += 0.001) EXPECT_NO_THROW(bso_drag(phi, 1.0)) << phi;
+  // Over the dense formulas' whole range: Re_t2 is a real positive root of F0 + F1 Re^2 = F2 + F3 Re
+  // (the two branches meet there), F at Re = 1 is the branch that Re_t2 selects, and F grows with
+  // phi (more solids, more drag: the independent App. A code in docs/examples/drag_bso.py gives
+  // F(phi, 1) rising from 1.33 at phi = 0.0101 to 137 at 0.639 on this grid, never falling).
+  double previous = 0.0;
+  for (double phi = 0.0101; phi < 0.64; phi += 0.001) {
+    BsoDrag t;
+    ASSERT_NO_THROW(t = bso_drag(phi, 1.0)) << phi;
+    ASSERT_TRUE(t.has_f0_f1) << phi;
+    const double ret = t.re_transition;
+    ASSERT_TRUE(std::isfinite(ret) && ret > 0.0) << "phi = " << phi << ", Re_t2 = " << ret;
+    const double low = t.F0 + t.F1 * ret * ret, high = t.F2 + t.F3 * ret;
+    EXPECT_NEAR(low, high, 1e-9 * high) << "branches do not meet at Re_t2, phi = " << phi;
+    if (1.0 <= ret) {
+      EXPECT_EQ(t.branch, BsoBranch::DenseLow) << phi;
+      EXPECT_DOUBLE_EQ(t.F, t.F0 + t.F1) << phi;
+    } else {
+      EXPECT_EQ(t.branch, BsoBranch::DenseHigh) << phi;
+      EXPECT_DOUBLE_EQ(t.F, t.F2 + t.F3) << phi;
+    }
+    EXPECT_TRUE(std::isfinite(t.F) && t.F > 1.0) << "phi = " << phi << ", F = " << t.F;
+    EXPECT_GT(t.F, previous) << "F(phi, Re = 1) fell at phi = " << phi;
+    previous = t.F;
+  }
 }
 
 TEST(KineticDragBso, IndependentPointValue) {
