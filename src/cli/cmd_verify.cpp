@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "core/table.h"
 #include "core/validate.h"
+#include "verify/classification.h"
 #include "verify/registry.h"
 
 namespace cohbench::cli {
@@ -103,7 +104,7 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   p.options().add_options()("full", po::bool_switch(&full), "paper-scale runs (hours)")(
       "filter", po::value<std::string>(&filter)->value_name("REGEX"), "run the cases whose id or title matches")(
-      "list", po::bool_switch(&list), "list the cases and exit")(
+      "list", po::bool_switch(&list), "list the cases (id, class of reference, title) and exit")(
       "jobs", po::value<int>(&jobs)->value_name("N"), "cases run in parallel (default: cores)")(
       "no-plots", po::bool_switch(&no_plots), "skip gnuplot figures");
   po::variables_map vm;
@@ -124,10 +125,19 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
   if (list) {
     if (f.json) {
       Json arr = Json::array();
-      for (const auto& c : cases) arr.push_back({{"id", c.id}, {"title", c.title}, {"area", c.area}});
+      for (const auto& c : cases) {
+        const std::string cls = verify::case_class(c.id);
+        arr.push_back({{"id", c.id}, {"title", c.title}, {"area", c.area}, {"class", cls.empty() ? "unclassified" : cls}});
+      }
       print_json(Json{{"cases", arr}});
     } else {
-      for (const auto& c : cases) std::cout << c.id << "  " << c.title << "\n";
+      // id, class (where the reference comes from: analytic, manufactured, independent, peer,
+      // self-consistency), title
+      for (const auto& c : cases) {
+        const std::string cls = verify::case_class(c.id);
+        std::cout << std::left << std::setw(12) << c.id << std::setw(18) << (cls.empty() ? "unclassified" : cls) << c.title
+                  << "\n";
+      }
     }
     return kExitOk;
   }
