@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "cohesion/capillary_surrogates.h"
+#include "contact/binary_collision.h"
 #include "core/table.h"
 #include "dem/events.h"
 #include "dem/observe_snapshot.h"
@@ -30,6 +32,13 @@ namespace {
 constexpr double kBoxDiameters = 12.0;     // L / d: cutoff far below L/2
 constexpr double kStartGapDiameters = 0.05;  // initial surface gap / d
 constexpr double kSettleContactTimes = 10.0;  // tau_settle / t_c (the scene default)
+// v* of the engine (velocity Verlet at the scene's 50 steps per contact time, forces from the
+// neighbour lists) against the binary-collision v_crit (event-located adaptive integration of the
+// same pair law, src/contact): measured 0.68 % apart; the bisection resolves v* to 0.07 %, and
+// V-CON-004 measures velocity Verlet's v_crit error as erratic first order in dt (0.2 % at 3200
+// steps per t_c, so ~1 % is plausible at 50). A sign or factor error in either code's cohesion,
+// damping or contact path moves v_crit by far more.
+constexpr double kVstarVsBinaryTol = 0.015;
 
 struct Setup {
   DemConfig cfg;
@@ -142,6 +151,19 @@ COHBENCH_VERIFICATION_CASE(V_LE_010, "V-LE-010", "scripted collisions: episode o
   const double vstar = std::sqrt(lo * hi);
   r.notes.push_back("singlet-singlet sticking speed v* = " + std::to_string(vstar) +
                     " m/s (relative normal speed; bisection to " + std::to_string(hi / lo) + "x)");
+  {
+    // The same pair in the binary-collision code (src/contact), independent of the engine's
+    // integrator, neighbour lists and bond bookkeeping.
+    const auto sc = scene::Scene::embedded(scene::kShearScene);
+    const auto table = cohesion::CapillaryForceTable::from_scene(sc);
+    contact::CollisionSetup b;
+    b.pair = contact::primary_pair(contact::contact_params(sc));
+    b.cohesion = &table;
+    b.impact_speed = vstar;
+    const double vcrit = contact::find_critical_velocity(b, 1e-6).critical_velocity;
+    r.add(check_rel("engine sticking speed v* vs binary-collision v_crit", vstar, vcrit, kVstarVsBinaryTol, 0,
+                    "engine VV at 50 steps/t_c vs event-located adaptive reference; measured 0.7 %"));
+  }
   Table t;
   t.add_column("scenario", "-");
   t.add_column("settle_contact_times", "-");
