@@ -1,7 +1,8 @@
 // V-CON-004 — head-on collision with capillary cohesion: the critical sticking velocity is
 // converged in the adaptive tolerance and agrees with a fine fixed-step run; e_eff(v) rises
 // monotonically from 0 at v_crit towards the cohesionless e_0; its distance from the square-well
-// closure (Eq. 23 with D_well from Eq. 25) is measured and reported.
+// closure (Eq. 23 with D_well from Eq. 25) is bounded: Eq. 23 lies above the simulation, by at most
+// 0.02 in e at every speed.
 //
 // Run: cohbench verify --filter V-CON-004
 #include <cmath>
@@ -19,6 +20,11 @@ namespace {
 constexpr double kVcritTolConvergence = 1e-5;  // bisection to 1e-7; tolerance 1e-8 vs 1e-10
 constexpr double kVcritTolFixed = 2e-3;        // VV at N = 3200: bridge zone crossed in ~1 step (erratic O(dt))
 constexpr double kHighSpeedTol = 5e-3;         // at 100 v_c the cohesive loss is ~(v_c/v)^2 ~ 1e-4 plus contact deepening
+// Eq. 23 (square well of depth D_well, Eq. 25, matched at the same v_crit) against the capillary
+// bridge: measured max (e_Eq23 - e_sim) = 0.0128 near 2 v_crit at quick and default depth, 3.6e-4
+// at 100 v_crit, always >= 0 (the bridge's loss grows with impact speed, the square well's is
+// fixed). Cap 0.02 (1.6x the measured gap); the sign is the physics of the comparison.
+constexpr double kEq23GapCap = 0.02;
 }  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_CON_004, "V-CON-004", "cohesive collision: v_crit converged, e_eff(v) monotone, vs Eq. 23") {
@@ -49,7 +55,7 @@ COHBENCH_VERIFICATION_CASE(V_CON_004, "V-CON-004", "cohesive collision: v_crit c
   Table t;
   for (const char* c : {"v_over_vcrit", "e_sim", "e_eq23", "e0"}) t.add_column(c, "-");
   const int n = ctx.depth == Depth::Quick ? 8 : 30;
-  double prev = -1, worst_gap = 0;
+  double prev = -1, worst_gap = 0, least_gap = 1;
   bool monotone = true;
   double e_top = 0;
   for (int i = 0; i < n; ++i) {
@@ -60,11 +66,16 @@ COHBENCH_VERIFICATION_CASE(V_CON_004, "V-CON-004", "cohesive collision: v_crit c
     monotone = monotone && e > prev;
     prev = e;
     worst_gap = std::max(worst_gap, e23 - e);
+    least_gap = std::min(least_gap, e23 - e);
     e_top = e;
     t.add_row({ratio, e, e23, e0});
   }
   r.add(check_true("e_eff increases monotonically with v above v_crit", monotone, "less relative cohesive loss at higher speed"));
   r.add(check_rel("e_eff(100 v_crit) -> e_0 (no cohesion)", e_top, e0, kHighSpeedTol, 0, "cohesive loss ~ (v_c/v)^2"));
+  r.add(check_le("max (Eq. 23 - simulation) over v in [1.001, 100] v_crit", worst_gap, kEq23GapCap,
+                 "square well vs capillary bridge at the same v_crit; measured 0.0128"));
+  r.add(check_ge("min (Eq. 23 - simulation): the square well never loses more", least_gap, 0.0,
+                 "bridge loss grows with speed, the well's is fixed; measured min 3.6e-4"));
   r.notes.push_back("v_crit = " + format_number(vc10) + " m/s; max (Eq. 23 - simulation) = " + format_number(worst_gap) +
                     " (the capillary well is not a square well: docs/theory-contact.md)");
   t.stamp_provenance("cohbench verify --filter V-CON-004");
