@@ -39,6 +39,10 @@ COHBENCH_VERIFICATION_CASE(V_KT_004, "V-KT-004", "IA R-series: truncation after 
     s.push_back({d, kRho * vol, 0.002 / vol, kRho * vol * theta});
   }
   double worst_rule = 0, worst_exact = 0, max_next_r2 = 0, max_exact_r2 = 0, max_next_r5 = 0, max_exact_r1 = 0;
+  // The omitted part of a series of positive terms is at least its first term: per pair and for R2,
+  // R5, (exact - printed) >= next term >= 0. least_margin = min over pairs of (exact - printed -
+  // next) / printed.
+  double least_margin = 1.0;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 5; ++j) {
       const IaPairParams p = ia_pair_params(s[i], s[j]);
@@ -56,6 +60,7 @@ COHBENCH_VERIFICATION_CASE(V_KT_004, "V-KT-004", "IA R-series: truncation after 
       max_exact_r2 = std::max(max_exact_r2, ex[2] / pr[2] - 1);
       max_next_r5 = std::max(max_next_r5, nt[5] / pr[5]);
       max_exact_r1 = std::max(max_exact_r1, ex[1] / pr[1] - 1);
+      for (int k : {2, 5}) least_margin = std::min(least_margin, std::min((ex[k] - pr[k] - nt[k]) / pr[k], nt[k] / pr[k]));
       t.add_row({double(i + 1), double(j + 1), p.x, nt[2] / pr[2], ex[2] / pr[2], nt[5] / pr[5], ex[5] / pr[5],
                  ex[1] / pr[1], pr[1] / t3[1]});
     }
@@ -75,6 +80,10 @@ COHBENCH_VERIFICATION_CASE(V_KT_004, "V-KT-004", "IA R-series: truncation after 
       dc = std::max(dc, std::abs(he.drag_coefficient[i][j] / hp.drag_coefficient[i][j] - 1));
       if (hp.N[i][j] != 0) dn = std::max(dn, std::abs(he.N[i][j] / hp.N[i][j] - 1));
     }
+  r.add(check_ge("R2, R5 per pair: exact - printed >= next term >= 0 (min, / printed)", least_margin, -kRound,
+                 "the truncated remainder of a positive series is at least its first omitted term"));
+  r.add(check_rel("max |C_exact/C_printed - 1| = max (R2 exact/printed - 1)", dc, max_exact_r2, 1e-9, 0,
+                  "App. B: F_D,ij = d^2/4 K (1 + e) sqrt(pi) R2, so C carries R2's truncation unchanged"));
   r.notes.push_back("riser closures, exact vs printed series: max |C_exact/C_printed - 1| = " + format_number(dc) +
                     ", max |N_exact/N_printed - 1| = " + format_number(dn));
   r.add(check_ge("truncation is visible on the 1-5 pair (next term > 1e-3 of R2)", max_next_r2, 1e-3,
