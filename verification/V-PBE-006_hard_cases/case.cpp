@@ -45,6 +45,20 @@ COHBENCH_VERIFICATION_CASE(V_PBE_006, "V-PBE-006", "hard cases: elastic energy c
     th << 1e-3, 4e-4, 2e-3;
     std::vector<double> z = rhs.state_from_primitives(n, u, th, 0.0);
     const double e0 = rhs.total_energy(z.data()), p0 = rhs.total_momentum(z.data());
+    {
+      // At e = 1 the pair exchanges cancel term by term: sum_i sum_p N_ip = 0 (N_ij + N_ji = 0) and
+      // sum_i sum_p C_ip (u_p - u_i) = 0 (Newton's third law), each to rounding of its largest term.
+      std::vector<double> dz(z.size());
+      RiserTerms terms;
+      rhs(z.data(), dz.data(), 0.0, &terms);
+      const std::string tg = split == DragGenerationSplit::Equal ? " (equal split)" : " (mass split)";
+      r.add(check_le("elastic: |sum_i sum_p N_ip| / sum_i |sum_p N_ip|" + tg,
+                     std::abs(terms.collisional.sum()) / std::max(terms.collisional.cwiseAbs().sum(), 1e-300), 1e-12,
+                     "N_ij + N_ji = 0 at e = 1 (App. B); rounding of 3 terms"));
+      r.add(check_le("elastic: |sum_i F_D,i| / sum_i |F_D,i|" + tg,
+                     std::abs(terms.solid_drag.sum()) / std::max(terms.solid_drag.cwiseAbs().sum(), 1e-300), 1e-12,
+                     "F_D,ij = -F_D,ji (Newton's third law); rounding of 3 terms"));
+    }
     double dt = 1e-6;
     integrate_adaptive(rhs, Stepper::Dopri5, 1e-14, 1e-12, z, 0.0, 0.2, dt);
     const double e1 = rhs.total_energy(z.data());
