@@ -4,10 +4,14 @@
 // s(t) = dz*/dt - f(z*(t)) with dz*/dt derived analytically (product rule) and re-derived
 // independently by a 4th-order central difference of z*(t). Observed orders of the fixed-step
 // Euler (1) and RK4 (4) over 4 levels (ratio 2); error vs tolerance of dopri5 and msbdf.
+// The forcing calls the riser's own right-hand side, so those checks verify the steppers; the
+// right-hand side itself is checked against an independently written one (Eqs. 20, 27-28 with
+// App. A coded in verification/references/app_a_drag.h) at several states with collisions off.
 //
 // Run: cohbench verify --filter V-MMS-001
 #include <cmath>
 
+#include "../references/app_a_drag.h"
 #include "continuum/riser_solver.h"
 #include "core/table.h"
 #include "verify/registry.h"
@@ -66,6 +70,39 @@ struct Manufactured {
   }
 };
 
+/// The homogeneous riser's right-hand side with aggregation, breakage, solid-solid drag and N_ij
+/// off, written from the paper independently of src/continuum: for size k (d_k = d_1 k^{1/3},
+/// m_k = k m_1, eps_k = k n_k v_1), Eq. 20: d(n_k m_k u_k)/dt = eps_k dP/H - n_k m_k g +
+/// K_g,k (u_g - u_k); Eq. 21: d(n_k T_k)/dt = 0; Eqs. 27-28: eps_g rho_g du_g/dt = eps_g dP/H -
+/// eps_g rho_g g - sum_k K_g,k (u_g - u_k), with dP/H = g (rho_s eps_s + rho_g eps_g) the weight of
+/// the suspension. State as RiserRhs: z_k = n_k/N0, z_{S+k} = k z_k u_k, z_{2S+k} = k z_k theta_k,
+/// z_{3S} = u_g (N0 = eps_s/v_1). Returns dz/dt and, per component, the sum of the absolute sizes
+/// of its terms (the scale a discrepancy is measured against).
+void independent_rhs(const RiserParams& p, const std::vector<double>& z, std::vector<double>& dz,
+                     std::vector<double>& size) {
+  const double v1 = M_PI * p.d1 * p.d1 * p.d1 / 6.0, m1 = p.rho_s * v1, n0 = p.eps_s / v1;
+  const double eps_g = 1.0 - p.eps_s, g = p.gravity;
+  const double dpdh = g * (p.rho_s * p.eps_s + p.rho_g * eps_g);
+  const double ug = z[3 * S];
+  dz.assign(z.size(), 0.0);
+  size.assign(z.size(), 0.0);
+  double gas_drag = 0, gas_drag_size = 0;
+  for (int k = 0; k < S; ++k) {
+    const double i = k + 1.0;
+    const double n = z[k] * n0, u = z[S + k] / (i * z[k]), d = p.d1 * std::cbrt(i), m = i * m1, eps = i * z[k] * p.eps_s;
+    const double re = reference::app_a_reynolds(p.rho_g, p.mu_g, p.eps_s, ug - u, d);
+    const double K = reference::app_a_volumetric(p.mu_g, p.eps_s, eps, d, reference::app_a_F(p.eps_s, re));
+    const double terms[3] = {eps * dpdh, -n * m * g, K * (ug - u)};
+    dz[S + k] = (terms[0] + terms[1] + terms[2]) / (n0 * m1);
+    size[S + k] = (std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2])) / (n0 * m1);
+    gas_drag += K * (ug - u);
+    gas_drag_size += std::fabs(K * (ug - u));
+  }
+  dz[3 * S] = (eps_g * dpdh - eps_g * p.rho_g * g - gas_drag) / (eps_g * p.rho_g);
+  size[3 * S] = (eps_g * dpdh + eps_g * p.rho_g * g + gas_drag_size) / (eps_g * p.rho_g);
+  for (int k = 0; k < S; ++k) size[k] = size[2 * S + k] = size[S + k];  // terms that must vanish
+}
+
 double error_norm(const Manufactured& m, const std::vector<double>& z, double t) {
   const std::vector<double> ex = m.z(t);
   double e = 0;
@@ -90,6 +127,26 @@ COHBENCH_VERIFICATION_CASE(V_MMS_001, "V-MMS-001", "manufactured solution of the
     plain(zs.data(), f.data(), t);
     for (std::size_t i = 0; i < zs.size(); ++i) s[i] = dzs[i] - f[i];
   };
+  // 0. The right-hand side against the independent one, collisions off, at the manufactured states
+  // of four times and on both sides of the drag's branch switch at phi = 0.01.
+  {
+    double worst = 0;
+    for (double eps_s : {0.0075, 0.015, 0.03}) {
+      RiserParams q = p;
+      q.eps_s = eps_s;
+      q.aggregation = q.breakage = q.solid_drag = q.collisional_energy = false;
+      const RiserRhs rhs(q, in);
+      for (double tt : {0.0, 0.007, 0.013, 0.02}) {
+        const std::vector<double> zs = m.z(tt);
+        std::vector<double> a(zs.size()), b, size;
+        rhs(zs.data(), a.data(), tt);
+        independent_rhs(q, zs, b, size);
+        for (std::size_t i = 0; i < zs.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]) / size[i]);
+      }
+    }
+    r.add(check_le("rhs vs independent Eqs. 20, 27-28 + App. A (collisions off), max |diff| / term size", worst, 1e-9,
+                   "same equations written twice: rounding, and the empty-size weight 1e-12"));
+  }
   // 1. Re-derivation of dz*/dt by a 4th-order central difference.
   double worst_d = 0;
   const double h = 1e-5;
