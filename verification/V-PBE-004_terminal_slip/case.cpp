@@ -1,7 +1,8 @@
 // V-PBE-004 — single-size terminal slip: the steady state of the riser ODEs (S = 1, no
 // cohesion) must satisfy the drag balance K_g(w) w = eps_s eps_g g (rho_s - rho_g) (Eq. 20 with
 // dP/H = g (rho_s eps_s + rho_g eps_g)), solved independently by GSL Brent root finding on the
-// slip w. eps_s brackets the drag branch switch at 0.01 (ERRATA): 0.01 exactly (dilute branch
+// slip w with K_g from the independently coded App. A (verification/references/app_a_drag.h, not
+// the product's bso_drag, so a drag error does not cancel). eps_s brackets the drag branch switch at 0.01 (ERRATA): 0.01 exactly (dilute branch
 // by Appendix A's "<= 0.01"), 0.01 (1 + 1e-9) (dense branch), and 0.0075, 0.0125.
 //
 // Run: cohbench verify --filter V-PBE-004
@@ -10,6 +11,7 @@
 
 #include <cmath>
 
+#include "../references/app_a_drag.h"
 #include "continuum/riser_solver.h"
 #include "core/table.h"
 #include "kinetic/drag_bso.h"
@@ -26,9 +28,9 @@ struct Balance {
   RiserParams p;
   double operator()(double w) const {
     const double d = p.d1;
-    const double re = kinetic::bso_reynolds(p.rho_g, p.mu_g, p.eps_s, w, d);
-    const double F = kinetic::bso_drag(p.eps_s, re).F;
-    const double K = kinetic::bso_volumetric_coefficient(p.mu_g, p.eps_s, p.eps_s, d, F);
+    const double re = reference::app_a_reynolds(p.rho_g, p.mu_g, p.eps_s, w, d);
+    const double F = reference::app_a_F(p.eps_s, re);
+    const double K = reference::app_a_volumetric(p.mu_g, p.eps_s, p.eps_s, d, F);
     return K * w - p.eps_s * (1 - p.eps_s) * p.gravity * (p.rho_s - p.rho_g);
   }
 };

@@ -15,6 +15,7 @@
 // reported) the particle sees its own disturbance and settles faster.
 //
 // Run: cohbench verify --filter V-RDEM-001   (--quick: one position, 8 x 32 x 8 cells, 0.1 s)
+#include "../references/app_a_drag.h"
 #include <cmath>
 #include <string>
 #include <vector>
@@ -35,8 +36,27 @@ constexpr double kMomentumTol = 1e-10; // round-off over ~4000 coupled steps
 constexpr double kH = 128e-6;          // cell = 2 d_1 [m]
 
 struct Run {
-  double slip = 0, slip_t = 0, momentum = 0, mass = 0, self_share = 0;
+  double slip = 0, slip_t = 0, momentum = 0, mass = 0, self_share = 0, product_slip = 0;
 };
+
+/// The isolated terminal slip solved independently of the product: 3 pi mu d F(0, Re(s)) s equals
+/// the force the drag must carry, V_p (rho_s - rho_g) g (1 - eps_s), with App. A coded in
+/// verification/references/app_a_drag.h; bisection to 1e-14 relative.
+double independent_terminal_slip(const coupling::RiserDemSpec& spec) {
+  const double d = spec.diameter_m, mu = spec.gas.viscosity, rho = spec.gas.density;
+  const double net = M_PI / 6.0 * d * d * d * (spec.density_kg_m3 - rho) * spec.gravity_m_s2 * (1.0 - spec.solids_fraction);
+  auto excess = [&](double s) {
+    return reference::app_a_particle(mu, 0.0, d, reference::app_a_F(0.0, reference::app_a_reynolds(rho, mu, 0.0, s, d))) * s -
+           net;
+  };
+  double lo = 0.0, hi = net / (3.0 * M_PI * mu * d);
+  while (excess(hi) <= 0.0) hi *= 2.0;
+  while (hi - lo > 1e-14 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (excess(mid) > 0.0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 Run settle(const std::array<double, 3>& frac, double duration, bool correction, int cells) {
   scene::Scene sc = scene::Scene::embedded(scene::kRiserScene);
@@ -50,13 +70,15 @@ Run settle(const std::array<double, 3>& frac, double duration, bool correction, 
   p.mass_kg = spec.density_kg_m3 * 3.14159265358979 / 6 * std::pow(spec.diameter_m, 3);
   // a cell centre is at (i + 1/2) h: frac = 0.5 puts it on a centre, 0 on a face
   p.position_m = {(3 + frac[0]) * kH, (10 + frac[1]) * kH, (5 + frac[2]) * kH};
-  const double st = coupling::homogeneous_slip(spec, 0.0);
+  const double st = independent_terminal_slip(spec);
+  const double product_slip = coupling::homogeneous_slip(spec, 0.0);
   p.velocity_m_s = {0.0, -st, 0.0};  // start at the terminal velocity
   coupling::RiserDem q(spec, {p});
   // and the gas moving so that the mixture momentum is zero (the frame of every riser run)
   q.set_uniform_gas_velocity({0.0, p.mass_kg * st / q.gas().total_mass(), 0.0});
   Run out;
   out.slip_t = st;
+  out.product_slip = product_slip;
   double sum = 0;
   int n = 0;
   while (q.time() < duration) {
@@ -98,6 +120,9 @@ COHBENCH_VERIFICATION_CASE(V_RDEM_001, "V-RDEM-001", "riser DEM: one particle se
     r.add(check_rel("slip vs isolated terminal slip, start (" + format_number(f[0]) + ", " + format_number(f[1]) + ", " +
                         format_number(f[2]) + ") cells",
                     a.slip, a.slip_t, kSlipTol, 0.0, "issue 13: the isolated App. A value within 1 %"));
+    if (&f == &starts.front())
+      r.add(check_rel("the product's terminal slip (coupling::homogeneous_slip) vs the independent root", a.product_slip,
+                      a.slip_t, 1e-10, 0.0, "one balance solved twice (Brent, bisection) with App. A coded twice"));
     t.add_text_row({format_number(f[0]), format_number(f[1]), format_number(f[2]), "on", format_number(a.slip),
                     format_number(a.slip_t), format_number(e)});
     if (ctx.progress) ctx.progress->update(0.0, "V-RDEM-001 start " + format_number(f[0]));

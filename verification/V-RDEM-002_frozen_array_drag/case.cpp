@@ -14,6 +14,7 @@
 // 0.01, App. A's branch switch, with phi local (each particle its filtered value) and mean.
 //
 // Run: cohbench verify --filter V-RDEM-002   (--quick: eps_s = 0.02 only)
+#include "../references/app_a_drag.h"
 #include <cmath>
 #include <string>
 #include <vector>
@@ -33,7 +34,7 @@ constexpr double kSteadyTol = 0.005;  // the gas relaxes in rho_g/(n beta) ~ 1 m
 constexpr double kH = 128e-6;
 
 struct Run {
-  double drag = 0, reference = 0, balance = 0, slip = 0;
+  double drag = 0, reference = 0, balance = 0, slip = 0, product_reference = 0;
   int particles = 0;
 };
 
@@ -54,10 +55,15 @@ Run frozen(double eps, const std::string& fraction, int cells) {
   Run out;
   const auto d = r.mean_drag_y();
   out.drag = d[0];
-  out.reference = d[1];
+  out.slip = r.mean_gas_velocity()[1];  // frozen particles: the mean slip is the gas's mean velocity
+  // The reference drag from the independently coded App. A (verification/references/app_a_drag.h)
+  // at the mean slip and the box's solids fraction; the product's own value (d[1]) must equal it.
+  const double phi = spec.solids_fraction, mu = spec.gas.viscosity, dp = spec.diameter_m;
+  const double F = reference::app_a_F(phi, reference::app_a_reynolds(spec.gas.density, mu, phi, out.slip, dp));
+  out.reference = reference::app_a_particle(mu, phi, dp, F) * out.slip;
+  out.product_reference = d[1];
   const double vp = 3.14159265358979 / 6 * std::pow(spec.diameter_m, 3);
   out.balance = vp * (spec.density_kg_m3 - spec.gas.density) * spec.gravity_m_s2 * (1 - spec.solids_fraction);
-  out.slip = r.mean_gas_velocity()[1];
   out.particles = spec.particles;
   return out;
 }
@@ -81,6 +87,8 @@ COHBENCH_VERIFICATION_CASE(V_RDEM_002, "V-RDEM-002", "riser DEM: frozen random a
     const Run a = frozen(e, "local", cells);
     r.add(check_rel("eps_s = " + format_number(e) + ": mean drag per particle vs App. A at the mean slip", a.drag,
                     a.reference, kDragTol, 0.0, "issue 13: within 2 %"));
+    r.add(check_rel("eps_s = " + format_number(e) + ": the product's App. A drag at the mean slip vs the independent one",
+                    a.product_reference, a.reference, 1e-12, 0.0, "same formula coded twice: rounding"));
     r.add(check_rel("eps_s = " + format_number(e) + ": mean drag vs the steady force balance", a.drag, a.balance,
                     kSteadyTol, 0.0, "steady: the drag carries the buoyant weight x eps_g"));
     t.add_text_row({format_number(e), "local", std::to_string(a.particles), format_number(a.slip), format_number(a.drag),
