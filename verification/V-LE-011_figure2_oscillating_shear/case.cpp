@@ -3,9 +3,11 @@
 //
 // Run: cohbench verify --filter V-LE-011            (default: 200 particles, 1 oscillation of 2 x 50 ms)
 //      cohbench verify --filter V-LE-011 --full     (the paper: 471 particles, 5 oscillations of 2 x 1 s; hours)
-// Expected: gamma_dot(t) follows the protocol; at default and full depth, theta about the measured
-// profile averaged over the second half of the 200 1/s interval of the last oscillation is at least
-// 2x that of the 75 1/s interval (steady simple shear: theta ~ gamma_dot^2, ratio 7.1).
+// Expected: gamma_dot(t) follows the protocol; at every depth, theta about the measured profile
+// averaged over the second half of the 200 1/s interval of the last oscillation exceeds that of the
+// 75 1/s interval by a depth's floor: 1.3 at --quick (2 x 10 ms, measured 1.57-1.95 over seeds
+// 0-3), 3 at default (2 x 50 ms, measured 3.9-4.3 over seeds 0-2), 5 at --full (2 x 1 s; steady
+// simple shear gives theta ~ gamma_dot^2, ratio 7.1).
 #include <cmath>
 #include <string>
 
@@ -18,9 +20,17 @@ using namespace cohbench;
 using namespace cohbench::verify;
 
 namespace {
-// theta ~ gamma_dot^2 in steady shear gives (200/75)^2 = 7.1; cohesion and intervals that are only
-// a few relaxation times long move it, but the oscillation of Fig. 2 must clear a factor 2.
-constexpr double kMinThetaRatio = 2.0;
+// theta ~ gamma_dot^2 in steady shear gives (200/75)^2 = 7.1. Intervals only a few relaxation
+// times long stop short of it: the floor of each depth sits below its measured spread over seeds
+// and well above 1, the ratio of a temperature that does not follow the rate.
+double min_theta_ratio(Depth d) {
+  switch (d) {
+    case Depth::Quick: return 1.3;    // 2 x 10 ms, 64 particles: measured 1.66 (seed 0), 1.57-1.95 (seeds 1-3)
+    case Depth::Default: return 3.0;  // 2 x 50 ms, 200 particles: measured 3.93 (seed 0), 4.29, 4.33 (seeds 1, 2)
+    case Depth::Full: break;
+  }
+  return 5.0;  // 2 x 1 s, 471 particles: hundreds of relaxation times; 7.1 expected, not measured here
+}
 
 /// Mean of column `col` over rows with t in [t0, t1).
 double window_mean(const Table& t, const std::string& col, double t0, double t1) {
@@ -94,9 +104,9 @@ COHBENCH_VERIFICATION_CASE(V_LE_011, "V-LE-011", "Figure 2: gamma_dot(t) and T(t
   const double th_lo = window_mean(ts, "theta_fit_m2_s2", lo_start + 0.5 * step_s, hi_start);
   const double th_hi = window_mean(ts, "theta_fit_m2_s2", hi_start + 0.5 * step_s, t_end + 1e-12);
   const double b_hi = window_mean(ts, "fitted_shear_rate_1_s", hi_start + 0.5 * step_s, t_end + 1e-12);
-  if (ctx.depth != Depth::Quick)  // 2 x 10 ms at --quick is far too short for the flow to follow the rate
-    r.add(check_ge("theta_fit(200/s) / theta_fit(75/s), second halves of the last oscillation", th_hi / th_lo,
-                   kMinThetaRatio, "theta ~ gamma_dot^2 in steady shear (7.1); must clear 2"));
+  r.add(check_ge("theta_fit(200/s) / theta_fit(75/s), second halves of the last oscillation", th_hi / th_lo,
+                 min_theta_ratio(ctx.depth),
+                 "theta ~ gamma_dot^2 (7.1 steady); floor of this depth below its measured seed spread, above 1"));
   r.notes.push_back("theta_fit(75/s) = " + std::to_string(th_lo) + " m^2/s^2, theta_fit(200/s) = " +
                     std::to_string(th_hi) + " m^2/s^2, measured shear rate in the 200/s half = " +
                     std::to_string(b_hi) + " 1/s, summary theta (imposed profile) = " +
