@@ -12,6 +12,7 @@
 #include "core/rng.h"
 #include "core/table.h"
 #include "extraction/continuum_inputs.h"
+#include "../references/synthetic_events.h"
 #include "extraction/synthetic.h"
 #include "verify/registry.h"
 
@@ -82,7 +83,7 @@ COHBENCH_VERIFICATION_CASE(V_EXT_001, "V-EXT-001", "extraction: synthetic round 
     std::vector<ReplicateStats> reps;
     for (int r = 0; r < kReplicates; ++r) {
       Rng rng = make_rng(ctx.seed + static_cast<std::uint64_t>(s), static_cast<std::uint64_t>(r));
-      reps.push_back(synthetic_replicate(t, rng, r, ctx.seed + s));
+      reps.push_back(reference::independent_synthetic_replicate(t, rng, r, ctx.seed + s));
     }
     p.seed = ctx.seed + 7919u * static_cast<std::uint64_t>(s);
     const ContinuumInputs x = extract_continuum_inputs(reps, p);

@@ -18,6 +18,7 @@
 #include "core/rng.h"
 #include "core/table.h"
 #include "extraction/continuum_inputs.h"
+#include "../references/synthetic_events.h"
 #include "extraction/synthetic.h"
 #include "kinetic/collision_frequency.h"
 #include "kinetic/success_factors.h"
@@ -61,10 +62,12 @@ struct Bias {
 /// [Kellogg2023, Sec. 2.1.3, Eqs. (17)-(19)]
 Bias pooled_bias_analytic(double ratio) {
   const double s2lo = 2 * kThetaLo, s2hi = 2 * kThetaLo * ratio;  // σ² = 3θ/3 + 3θ/3 for singlets
-  const double wlo = kinetic::collision_frequency(kN, kN, kD, 1.0, s2lo, true);
-  const double whi = kinetic::collision_frequency(kN, kN, kD, 1.0, s2hi, true);
-  const double psi_a = (wlo * kinetic::psi_agglomeration(kVa, s2lo) + whi * kinetic::psi_agglomeration(kVa, s2hi)) / (wlo + whi);
-  const double psi_b = (wlo * kinetic::psi_breakage(kVb, s2lo) + whi * kinetic::psi_breakage(kVb, s2hi)) / (wlo + whi);
+  // the truth side from Eqs. 17-19 written out (verification/references/synthetic_events.h); the
+  // inversions below are the extraction's own
+  const double wlo = reference::paper_omega(kN, kN, kD, 1.0, s2lo, true);
+  const double whi = reference::paper_omega(kN, kN, kD, 1.0, s2hi, true);
+  const double psi_a = (wlo * reference::paper_psi_a(kVa, s2lo) + whi * reference::paper_psi_a(kVa, s2hi)) / (wlo + whi);
+  const double psi_b = (wlo * reference::paper_psi_b(kVb, s2lo) + whi * reference::paper_psi_b(kVb, s2hi)) / (wlo + whi);
   const double s2 = 0.5 * (s2lo + s2hi);  // time average of θ (equal interval lengths)
   const double omega = 0.5 * (wlo + whi);
   return {kinetic::v_crit_from_psi_agglomeration(psi_a, s2) / kVa - 1,
@@ -108,7 +111,7 @@ COHBENCH_VERIFICATION_CASE(V_EXT_004, "V-EXT-004", "extraction: bias of one time
     std::vector<ReplicateStats> reps;
     for (int r = 0; r < 10; ++r) {
       Rng rng = make_rng(ctx.seed + 104729u * static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(r));
-      reps.push_back(synthetic_replicate(t, rng, r, ctx.seed + k));
+      reps.push_back(reference::independent_synthetic_replicate(t, rng, r, ctx.seed + k));
     }
     int m = 0;
     for (const ExtractionParams* p : {&pooled, &per}) {
