@@ -6,8 +6,13 @@
 // speed only, so if impacts in the sheared suspension were Maxwellian (Eq. 26) and pairwise, the
 // extracted v_a,crit,1,1 would equal the binary v_crit. The ratio measures how far the DEM is from
 // that: many-body contacts (a third particle bonded to either partner), the non-Maxwellian impact
-// distribution of a sheared, cohesive gas and the finite sampling of episodes. It is reported, not
-// asserted to be 1; the checks assert the pipeline (files, contract columns, finite estimates).
+// distribution of a sheared, cohesive gas and the finite sampling of episodes. The checks assert the
+// pipeline (files, contract columns, finite estimates) and the comparison: with agglomerations
+// observed, the binary v_crit lies in the extraction's 95 % interval widened by 10 % for the
+// many-body and non-Maxwellian effects, and the ratio is within 35 % of 1 (default depth, ~30
+// agglomerations among 32,000 1-1 collisions: seed 0 1.013 [0.971, 1.092], seed 1 1.162 [0.914,
+// 1.289]); with none (the 2 x 4 ms of --quick) the extraction returns an upper bound, which must lie
+// above the binary v_crit (measured 3.18 v_crit).
 //
 // Run: cohbench verify --filter V-EXT-003 [--quick]
 #include <cmath>
@@ -24,6 +29,15 @@
 
 using namespace cohbench;
 using namespace cohbench::verify;
+
+namespace {
+// Many-body contacts and a non-Maxwellian impact distribution move the extracted v_a,crit,1,1 away
+// from the binary value (systematic allowance 10 %); the sampling of ~30 agglomerations adds about
+// +-20 % (seeds 0 and 1: ratios 1.013 and 1.162). A wrong success factor, sigma^2 or episode logic
+// moves the ratio by factors, not per cent.
+constexpr double kSystematic = 0.10;
+constexpr double kRatioTol = 0.35;
+}  // namespace
 
 COHBENCH_VERIFICATION_CASE(V_EXT_003, "V-EXT-003", "extraction end to end: steady cohesive shear vs binary v_crit") {
   CaseResult res;
@@ -82,6 +96,26 @@ COHBENCH_VERIFICATION_CASE(V_EXT_003, "V-EXT-003", "extraction end to end: stead
                                                                      p11.v_a_crit_m_s.censor != extraction::Censor::None,
                      "never a silent value"));
   res.add(check_true("d_11 finite", std::isfinite(p11.d_coll_m.value), "the singlet pair collides"));
+  switch (p11.v_a_crit_m_s.censor) {
+    case extraction::Censor::None:
+      res.add(check_rel("extracted v_a,crit,1,1 / binary head-on v_crit", ratio, 1.0, kRatioTol, 0.0,
+                        "pairwise Maxwellian impacts give 1; seeds 0, 1 measured 1.013, 1.162"));
+      res.add(check_true("binary v_crit inside the 95 % interval of v_a,crit,1,1 widened by 10 %",
+                         p11.v_a_crit_m_s.lo <= (1 + kSystematic) * v_bin && v_bin <= (1 + kSystematic) * p11.v_a_crit_m_s.hi,
+                         "sampling interval plus the many-body/non-Maxwellian allowance"));
+      break;
+    case extraction::Censor::UpperBound:  // no agglomeration observed: v_a,crit,1,1 <= hi
+      res.add(check_ge("extraction's upper bound on v_a,crit,1,1 / binary v_crit", p11.v_a_crit_m_s.hi / v_bin, 1.0,
+                       "no 1-1 agglomeration seen: the bound must not exclude the binary v_crit; measured 3.18"));
+      break;
+    case extraction::Censor::LowerBound:  // every impact stuck: v_a,crit,1,1 >= lo
+      res.add(check_le("extraction's lower bound on v_a,crit,1,1 / binary v_crit", p11.v_a_crit_m_s.lo / v_bin, 1.0,
+                       "every 1-1 impact stuck: the bound must not exclude the binary v_crit"));
+      break;
+    case extraction::Censor::Undetermined:
+      res.add(check_true("v_a,crit,1,1 determined", false, "1-1 collisions were observed, so it is determined"));
+      break;
+  }
   res.notes.push_back("binary head-on v_crit = " + format_number(v_bin) + " m/s; extracted v_a,crit,1,1 = " +
                       format_number(p11.v_a_crit_m_s.value) + " m/s [" + format_number(p11.v_a_crit_m_s.lo) + ", " +
                       format_number(p11.v_a_crit_m_s.hi) + "] (" + extraction::to_string(p11.v_a_crit_m_s.censor) +
