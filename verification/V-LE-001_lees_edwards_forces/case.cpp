@@ -131,6 +131,14 @@ COHBENCH_VERIFICATION_CASE(V_LE_001, "V-LE-001", "Lees-Edwards: list forces = br
     dyn_worst = std::max(dyn_worst, err / scale);
   }
   const auto p1 = sys.momentum();
+  // The image boxes move at the boundary speed gamma_dot L: after time t the offset is
+  // gamma_dot L t mod L (compared on the circle of length L).
+  double doff = sys.offset() - std::fmod(rate * l * sys.time(), l);
+  doff -= l * std::round(doff / l);
+  r.add(check_le("|LE offset - gamma_dot L t mod L| / L after the sheared run", std::abs(doff) / l, 1e-9,
+                 "d offset/dt = gamma_dot L exactly; rounding accumulated over the steps"));
+  r.notes.push_back("sheared run: gamma_dot t = " + std::to_string(rate * sys.time()) + ", offset / L = " +
+                    std::to_string(sys.offset() / l));
   r.add(check_le("force error after " + std::to_string(sys.steps()) + " sheared steps, " +
                      std::to_string(sys.cost().list_builds) + " list builds",
                  dyn_worst, kForceRelTol, "the rebuild criterion must keep every interacting pair in the list"));
