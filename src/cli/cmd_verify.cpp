@@ -78,15 +78,17 @@ void write_checks_csv(const Outcome& o, const fs::path& dir) {
   t.write(dir / "checks.csv");
 }
 
-std::string run_plot(const Outcome& o, const fs::path& case_out_rel) {
+std::string run_plot(const Outcome& o, const fs::path& case_out_rel, verify::Depth depth) {
   const fs::path case_out = fs::absolute(case_out_rel);
   const fs::path script = fs::path(o.c.source_dir) / "plot.gp";
   if (!fs::exists(script)) return "";
   const fs::path png = case_out / (o.c.id + ".png");
   // gnuplot runs in the case's folder with an argument vector (no shell); casedir is '.', that
-  // folder, so that no path text ever enters gnuplot's own command language.
+  // folder, so that no path text ever enters gnuplot's own command language. depth names the
+  // run's depth for the titles (the shared style's cb_title).
   const bool ok = run_gnuplot(case_out, script.string(), case_out / "plot.log",
-                              {"-e", "casedir='.'; caseid='" + o.c.id + "'"});
+                              {"-e", "casedir='.'; caseid='" + o.c.id + "'; depth='" +
+                                         verify::depth_name(depth) + "'"});
   if (!ok || !fs::exists(png)) return "";
   return png.string();
 }
@@ -179,7 +181,7 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
       } catch (const std::exception& e) {
         o.error += std::string(o.error.empty() ? "" : "; ") + "writing checks.csv: " + e.what();
       }
-      if (!no_plots && o.error.empty()) o.figure = run_plot(o, case_out);
+      if (!no_plots && o.error.empty()) o.figure = run_plot(o, case_out, depth);
       const std::size_t d = ++done;
       std::lock_guard<std::mutex> lock(print_mutex);
       prog.update(static_cast<double>(d) / static_cast<double>(cases.size()), "verify: " + o.c.id);
