@@ -2,6 +2,7 @@
 // the DEM riser against the continuum riser fed with the DEM-extracted inputs, with the error
 // table (src/figure4/figure4.h, docs/theory-figure4.md).
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "cli/command.h"
+#include "cli/interrupt.h"
 #include "cli/process.h"
 #include "cli/run_folder.h"
 #include "core/error.h"
@@ -91,9 +93,18 @@ COHBENCH_COMMAND(figure4, "figure4", "Figure 4: DEM riser vs continuum riser at 
   o.plots = !no_plots;
   o.input_samples = samples;
   o.collisions = collisions;
+  InterruptGuard interrupt;
+  o.stop = &interrupt;
   TtyProgress progress(progress_wanted(f));
   const figure4::Result r = figure4::run(sc, o, user, progress.enabled() ? &progress : nullptr);
   progress.finish();
+  if (r.interrupted) {
+    std::cerr << "figure4: interrupted by " << (interrupt.signal_number() == SIGTERM ? "SIGTERM" : "SIGINT")
+              << ": the DEM runs in progress saved their checkpoints under "
+              << (std::filesystem::path(f.out) / "dem").string()
+              << "; run the same command again to resume them (finished runs are reused)\n";
+    return interrupt.exit_code();
+  }
   // the library writes figure4.gp; the CLI runs gnuplot (as riser-continuum does)
   if (o.plots && !gnuplot_program().empty() && !run_gnuplot(f.out, "figure4.gp"))
     throw NumericalFailure("figure4: gnuplot failed on " + (std::filesystem::path(f.out) / "figure4.gp").string());

@@ -627,11 +627,12 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
     for (std::size_t q = next++; q < jobs.size(); q = next++) {
       {
         std::lock_guard<std::mutex> lock(mu);
-        if (failure) return;
+        if (failure || stop_requested(opt.stop)) return;
       }
       try {
         const Job& j = jobs[q];
         coupling::RiserDemOptions o;
+        o.stop = opt.stop;
         o.seed = opt.seed;
         o.replicate = j.k;
         o.threads = 1;
@@ -652,6 +653,13 @@ Result run(const scene::Scene& riser_scene, const Options& opt, const std::vecto
   for (int t = 0; t < workers; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (stop_requested(opt.stop)) {  // the runs in progress wrote their checkpoints; nothing else is written
+    Result stopped;
+    stopped.interrupted = true;
+    stopped.depth = opt.depth;
+    stopped.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return stopped;
+  }
 
   // The continuum at the same eps_s, then the DEM points beside it.
   auto [res, cont] = continuum_run(params, in, inputs, eps);

@@ -35,6 +35,7 @@
 #include "core/json.h"
 #include "core/progress.h"
 #include "core/rng.h"
+#include "core/stop.h"
 #include "core/table.h"
 #include "scene/scene.h"
 
@@ -59,6 +60,10 @@ struct Options {
   bool explain = true;                      ///< the continuum's open choices and the inputs' band (below)
   int input_samples = 200;                  ///< Monte Carlo samples of the inputs' intervals (0: none)
   bool collisions = false;                  ///< DEM runs with riser.collision_tracking (riser_collisions.h)
+  /// Polled by every DEM run after each gas step (src/core/stop.h): when it asks to stop, each run
+  /// in progress writes a checkpoint and returns, no further run starts, and run() returns with
+  /// Result::interrupted set and no tables written; rerunning the command resumes the runs.
+  const StopSignal* stop = nullptr;
 };
 
 /// One open choice of the continuum (docs/theory-riser.md, "Choices the printed model leaves
@@ -192,6 +197,7 @@ struct InputsBand {
 };
 
 struct Result {
+  bool interrupted = false;                 ///< stopped by Options::stop before every DEM run finished
   Depth depth = Depth::Default;
   std::string inputs;
   std::vector<std::string> filled_pairs;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Hostile path names: every path option of the commands that draw or write takes names with quotes,
-# spaces, $( ), backticks, newlines and non-ASCII bytes as plain names. No shell ever sees them: no
+# Hostile path names: every path option of the commands that draw or write (figure4 included)
+# takes names with quotes, spaces, $( ), backticks, newlines and non-ASCII bytes as plain names. No shell ever sees them: no
 # PWNED file appears anywhere, and gnuplot (run with an argument vector in the output folder) draws
 # every figure. An --out that is not valid UTF-8 is refused before any work, nothing written.
 . "$(dirname "$0")/lib.sh"
@@ -62,9 +62,15 @@ TINY="--set riser.width=0.001024 --set riser.height=0.002048 --set riser.output_
 # shellcheck disable=SC2086
 expect_rc 0 "riser-dem --out (mixed)" -- "$CLI" riser-dem --eps-s 0.01 --duration 0.002 $TINY --out "$MIXED/rdem" --json
 checks=$((checks + 1)); [ -s "$MIXED/rdem/summary.json" ] || { echo "FAIL: riser-dem wrote no summary.json"; fails=$((fails + 1)); }
+# figure4 in the same tiny box: its DEM run, tables and both panels under a hostile --out
+# shellcheck disable=SC2086
+expect_rc 0 "figure4 --out (injection)" -- "$CLI" figure4 --quick --eps-s 0.01 --jobs 1 --input-samples 0 $TINY \
+  --out "$INJECT/f4" --json
+expect_png "$INJECT/f4" figure4a.png "figure4 --out (injection) draws figure4a"
+expect_png "$INJECT/f4" figure4b.png "figure4 --out (injection) draws figure4b"
 # reference regenerate --out
 expect_rc 0 "reference regenerate --out (mixed)" -- "$CLI" reference regenerate --only '^drag-bso$' --out "$MIXED/ref"
-no_pwned "shear/extract/riser-dem/reference"
+no_pwned "shear/extract/riser-dem/figure4/reference"
 
 # An --out that is not valid UTF-8 is refused before any work: exit 2, nothing written.
 BAD=$'bad\xff\xfeout'

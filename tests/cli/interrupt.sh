@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SIGINT/SIGTERM during shear and riser-dem: the step in progress finishes, a final checkpoint is
+# SIGINT/SIGTERM during shear, riser-dem and figure4: the step in progress finishes, a final checkpoint is
 # written (with the wall time spent so far), the command says where it is and how to resume and exits
 # 130 (SIGINT) or 143 (SIGTERM); the resumed run ends identical to an uninterrupted one.
 . "$(dirname "$0")/lib.sh"
@@ -82,4 +82,23 @@ expect_fgrep "$TMP/out" '"finished": true' "the resumed riser-dem run finished"
 # shellcheck disable=SC2086
 expect_rc 0 "riser-dem uninterrupted" -- "$CLI" riser-dem $RD --out "$TMP/r_ref" --json
 same_stats "$TMP/r" "$TMP/r_ref" "interrupted + resumed riser-dem differs from the uninterrupted run"
+# figure4, SIGINT: its DEM run checkpoints and returns, no table is written, and the same command
+# run again resumes the run and finishes
+F4="--quick --eps-s 0.01 --jobs 1 --no-plots --input-samples 0 $TINY"
+# shellcheck disable=SC2086
+"$CLI" figure4 $F4 --out "$TMP/f4" >"$TMP/out" 2>"$TMP/err" &
+pid=$! k=0
+while [ -z "$(find "$TMP/f4/dem" -name checkpoint.json 2>/dev/null)" ] && [ $k -lt 600 ] && kill -0 "$pid" 2>/dev/null; do
+  sleep 0.1; k=$((k + 1))
+done
+kill -INT "$pid" 2>/dev/null
+{ wait "$pid"; } 2>/dev/null
+rc=$?
+checks=$((checks + 1)); [ "$rc" = 130 ] || { echo "FAIL: figure4 SIGINT exit $rc, expected 130"; fails=$((fails + 1)); }
+expect_fgrep "$TMP/err" "interrupted by SIGINT" "figure4 says it was interrupted"
+expect_fgrep "$TMP/err" "run the same command again to resume" "figure4 says how to resume"
+expect_absent "$TMP/f4/figure4.json" "an interrupted figure4 writes no tables"
+# shellcheck disable=SC2086
+expect_rc 0 "figure4 rerun resumes and finishes" -- "$CLI" figure4 $F4 --out "$TMP/f4" --json
+expect_fgrep "$TMP/f4/figure4.json" '"results"' "the resumed figure4 wrote its result"
 finish

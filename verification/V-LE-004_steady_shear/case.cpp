@@ -27,7 +27,7 @@ constexpr double kSigmas = 3.0;  // ... + 3 standard errors of the replica mean 
 constexpr double kCap = 0.10;    // ... inside a fixed cap of 10 % on theta_DEM / theta_Lun
 }
 
-COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun et al. (1984) at 75 and 200 1/s") {
+COHBENCH_VERIFICATION_CASE(V_LE_004, "V-LE-004", "steady simple shear: T vs Lun et al. (1984) (200 1/s at --quick; 75 and 200 1/s)") {
   CaseResult r;
   const bool quick = ctx.depth == Depth::Quick;
   Table t;
