@@ -352,14 +352,16 @@ def answers_lab6(w):
     for k, rows in tabs.items():
         lo, hi = phi_row(rows, 0.0075), phi_row(rows, 0.02)
         out.append((f"{k}: change of phi_1 from eps_s 0.0075 to 0.02",
-                    g(num(hi["phi_1"]) - num(lo["phi_1"]), 2)))
+                    g(cite(f"phi1_change_{k.replace('-', '_')}", num(hi["phi_1"]) - num(lo["phi_1"])), 2)))
     for k in ("sample", "ensemble", "va-hi"):
         lo, hi = phi_row(tabs[k], 0.0075), phi_row(tabs[k], 0.02)
-        out.append((f"{k}: relative change of phi_2 from eps_s 0.0075 to 0.02",
-                    g(num(hi["phi_2"]) / num(lo["phi_2"]) - 1, 2)))
+        trend = num(hi["phi_2"]) / num(lo["phi_2"]) - 1
+        cite(f"phi2_trend_{k.replace('-', '_')}_pct", 100 * trend)
+        out.append((f"{k}: relative change of phi_2 from eps_s 0.0075 to 0.02", g(trend, 2)))
     e, v = phi_row(tabs["ensemble"], 0.0125), phi_row(tabs["va-hi"], 0.0125)
-    out.append(("eps_s = 0.0125: relative shift of phi_2, va-hi vs ensemble table",
-                g(num(v["phi_2"]) / num(e["phi_2"]) - 1, 2)))
+    shift = num(v["phi_2"]) / num(e["phi_2"]) - 1
+    cite("phi2_vahi_shift_pct", 100 * shift)
+    out.append(("eps_s = 0.0125: relative shift of phi_2, va-hi vs ensemble table", g(shift, 2)))
     return out
 
 
