@@ -32,6 +32,10 @@
 //         one-sided bound at `censor_confidence` (exact binomial / Poisson zero-count bound) as its
 //         value, the interval [0, bound] or [bound, inf), and a flag — never a silent 0.
 //   Units: SI. v [m/s], d [m], θ [m^2/s^2], n [1/m^3], ω [1/(m^3 s)], exposure [m^3 s].
+//   Sources: continuum_inputs.cpp (names, settings), inversion.cpp (merging, ψ, Eqs. 17-19
+//         inverted, bootstrap intervals), estimators.cpp (zero-count bounds, Clopper–Pearson,
+//         quantile, threshold MLE), report.cpp (table, JSON, Figure 3 scripts),
+//         impact_speeds.cpp (Eq. 26 against the DEM's impact speeds).
 #pragma once
 #include <cstdint>
 #include <string>
