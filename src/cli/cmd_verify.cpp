@@ -102,7 +102,7 @@ COHBENCH_COMMAND(verify, "verify", "run the verification suite and write out/ver
                  "paper comparison) and prints one row per case: id, what is checked, measured, reference,\n"
                  "error, tolerance or observed order, wall time, PASS/FAIL. Writes DIR/report.md (default\n"
                  "out/verify) with every check and each case's figure. Exit 1 if any case fails.\n"
-                 "Depths: --quick (CI, about 2 minutes), default (about 15 minutes), --full (paper scale).",
+                 "Depths: --quick (CI, about 2 minutes), default (about 5 minutes on 2 cores), --full (paper scale).",
                  f, kOptJson | kOptOut | kOptSeed | kOptQuick);
   bool full = false, list = false, no_plots = false, overwrite = false;
   std::string filter;
