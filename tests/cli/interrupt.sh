@@ -36,7 +36,10 @@ PY
 cp_field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
 
 # shear, SIGINT
-SHEAR="--quick --oscillations 3 --seed 5"
+# Each run is long enough (about 1 s here) that the signal, sent within 0.1 s of its first
+# checkpoint, arrives mid-run: with 3 quick oscillations and the default 0.1 s checkpoint
+# interval the first checkpoint came at the end and the run could finish before the signal.
+SHEAR="--quick --oscillations 20 --seed 5 --set shear.checkpoint_interval=0.005"
 # shellcheck disable=SC2086
 interrupt INT "$TMP/s" -- "$CLI" shear $SHEAR --out "$TMP/s"
 checks=$((checks + 1)); [ "$(cat "$TMP/rc")" = 130 ] || { echo "FAIL: shear SIGINT exit $(cat "$TMP/rc"), expected 130"; fails=$((fails + 1)); }
@@ -69,7 +72,7 @@ python3 -c "import json,sys; sys.exit(0 if json.load(open(sys.argv[1]))['wall_s'
   { echo "FAIL: a periodic shear checkpoint has wall_s = 0"; fails=$((fails + 1)); }
 
 # riser-dem, SIGTERM
-RD="--eps-s 0.01 --duration 0.006 $TINY"
+RD="--eps-s 0.01 --duration 0.03 $TINY"
 # shellcheck disable=SC2086
 interrupt TERM "$TMP/r" -- "$CLI" riser-dem $RD --out "$TMP/r"
 checks=$((checks + 1)); [ "$(cat "$TMP/rc")" = 143 ] || { echo "FAIL: riser-dem SIGTERM exit $(cat "$TMP/rc"), expected 143"; fails=$((fails + 1)); }
